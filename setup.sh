@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Installs what shadekit needs from Debian 12 when it is missing, then configures and builds.
+# Idempotent; works as root (no sudo) or as a user with sudo.
+#   ./setup.sh            install, build, run the main job: shadekit build -> out/
+#   ./setup.sh test       install, build (plain and ASan+UBSan), run the whole test suite
+#   ./setup.sh deps       install only
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  build-essential cmake pkg-config ninja-build
+  glslang-dev glslang-tools spirv-tools
+  libosmesa6-dev libegl-dev libegl-mesa0 libopengl-dev
+  libglm-dev libtomlplusplus-dev libcli11-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libstb-dev nlohmann-json3-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+MODE="${1:-build}"
+[ "$MODE" = "deps" ] && exit 0
+
+# Mesa's shader cache stays inside the build tree, never in ~/.cache.
+export MESA_SHADER_CACHE_DIR="$PWD/build/mesa-cache"
+JOBS=$(nproc)
+
+configure_and_build() {  # folder, extra cmake args...
+  local dir=$1; shift
+  cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$dir" -j "$JOBS"
+}
+
+case "$MODE" in
+  build)
+    configure_and_build build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    ./build/tools/cli/shadekit build --manifest manifest.toml --out out --depfile
+    ;;
+  test)
+    configure_and_build build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    configure_and_build build-asan -DCMAKE_BUILD_TYPE=Debug -DSHADEKIT_SANITIZE=ON
+    status=0
+    echo "== tests (RelWithDebInfo)"
+    (cd build && ctest --output-on-failure -j "$JOBS") || status=1
+    echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
+    (cd build-asan && ctest --output-on-failure -j "$JOBS") || status=1
+    exit $status
+    ;;
+  *)
+    echo "setup.sh: unknown mode '$MODE' (build, test or deps)" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,127 @@
+#include "build/package_build.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "common/source_file.h"
+#include "validate/glslang_check.h"
+#include "validate/mesa_check.h"
+
+namespace sk {
+namespace fs = std::filesystem;
+
+void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
+                      std::vector<Diagnostic>* diags) {
+  std::vector<StageText> st;
+  for (const auto& v : pb.stages)
+    st.push_back({v.stage, &v.text_plain, &v.map,
+                  v.dependencies.empty() ? pb.program : display_path(v.dependencies.front())});
+  GlslangOutcome g = glslang_validate(pb.target, st, spirv);
+  diags->insert(diags->end(), g.diags.begin(), g.diags.end());
+  pb.glslang = g.ok ? Check::Pass : Check::Fail;
+  pb.spirv = std::move(g.spirv);
+  if (!mesa) {
+    pb.mesa_note = "Mesa validation off";
+    return;
+  }
+  MesaOutcome mo = mesa->validate(pb.target, st);
+  pb.mesa = mo.status;
+  pb.mesa_note = mo.note;
+  diags->insert(diags->end(), mo.diags.begin(), mo.diags.end());
+  if (mo.status == Check::Skipped) return;
+  if ((pb.glslang == Check::Pass) != (mo.status == Check::Pass)) {
+    const char* yes = pb.glslang == Check::Pass ? "glslang" : "Mesa";
+    const char* no = pb.glslang == Check::Pass ? "Mesa" : "glslang";
+    diags->push_back({st.back().label, 0, 0, Severity::Error,
+                      fmt::format("validators disagree on program '{}' for target {}: {} accepts "
+                                  "it, {} rejects it",
+                                  pb.program, pb.target.name(), yes, no),
+                      "validate"});
+  }
+}
+
+PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
+  PackageBuild out;
+  SourceCache cache;
+  std::vector<fs::path> inc = m.include_dirs;
+  inc.insert(inc.end(), opts.include_dirs.begin(), opts.include_dirs.end());
+  for (const auto& p : m.programs) {
+    const auto& targets = opts.targets.empty() ? m.targets_of(p) : opts.targets;
+    for (const auto& t : targets) {
+      auto start = std::chrono::steady_clock::now();
+      ProgramBuild pb;
+      pb.program = p.name;
+      pb.target = t;
+      Defines defs = m.defines;
+      defs.insert(defs.end(), p.defines.begin(), p.defines.end());
+      defs.insert(defs.end(), opts.defines.begin(), opts.defines.end());
+      bool generated = true;
+      for (int s = 0; s < 2; ++s) {
+        VariantRequest rq;
+        rq.stage = s == 0 ? Stage::Vertex : Stage::Fragment;
+        rq.source = s == 0 ? p.vertex : p.fragment;
+        rq.target = t;
+        rq.include_dirs = inc;
+        rq.defines = defs;
+        rq.cache = &cache;
+        pb.stages.push_back(generate_variant(rq));
+        const auto& d = pb.stages.back().diags;
+        out.diags.insert(out.diags.end(), d.begin(), d.end());
+        generated = generated && !has_errors(d);
+      }
+      if (generated) validate_program(pb, opts.spirv, opts.mesa, &out.diags);
+      pb.milliseconds =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      out.programs.push_back(std::move(pb));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+std::string depfile_escape(const std::string& p) {
+  std::string o;
+  for (char c : p) {
+    if (c == ' ' || c == '#') o += '\\';
+    if (c == '$') o += '$';
+    o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile, std::string* err) {
+  if (!b.ok()) {
+    *err = "the build has errors: nothing was written";
+    return false;
+  }
+  // Everything is rendered first; files are then replaced one by one, each atomically.
+  std::vector<std::pair<fs::path, std::string>> files;
+  for (const auto& pb : b.programs) {
+    fs::path dir = out_dir / pb.target.name();
+    for (std::size_t s = 0; s < pb.stages.size(); ++s) {
+      const Variant& v = pb.stages[s];
+      std::string base = fmt::format("{}.{}", pb.program, stage_extension(v.stage));
+      files.emplace_back(dir / base, v.text);
+      files.emplace_back(dir / (base + ".map.json"), v.map.to_json(base));
+      if (s < pb.spirv.size()) {
+        const auto& w = pb.spirv[s];
+        files.emplace_back(dir / (base + ".spv"),
+                           std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4));
+      }
+      if (depfile) {
+        std::string rule = depfile_escape(display_path(fs::absolute(dir / base))) + ":";
+        for (const auto& d : v.dependencies) rule += " " + depfile_escape(display_path(d));
+        files.emplace_back(dir / (base + ".d"), rule + "\n");
+      }
+    }
+  }
+  for (const auto& [path, content] : files)
+    if (!write_file_atomic(path, content, err)) return false;
+  return true;
+}
+
+}  // namespace sk

@@ -1,0 +1,55 @@
+// The main job: every program of the manifest x every target -> resolved, generated,
+// validated (glslang, then Mesa), and written atomically with line maps and depfiles.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.h"
+#include "generate/variant.h"
+#include "manifest/manifest.h"
+#include "validate/check.h"
+
+namespace sk {
+
+class MesaValidator;
+
+struct BuildOptions {
+  std::vector<Target> targets;                      // empty: the manifest's
+  Defines defines;                                  // -D, after the manifest's
+  std::vector<std::filesystem::path> include_dirs;  // -I, after the manifest's
+  bool spirv = false;
+  MesaValidator* mesa = nullptr;  // null: glslang only
+};
+
+struct ProgramBuild {
+  std::string program;
+  Target target;
+  std::vector<Variant> stages;  // vertex, fragment (or one stage alone)
+  Check glslang = Check::Fail;
+  Check mesa = Check::Skipped;
+  std::string mesa_note;  // why Mesa was skipped
+  std::vector<std::vector<std::uint32_t>> spirv;
+  double milliseconds = 0;
+};
+
+struct PackageBuild {
+  std::vector<ProgramBuild> programs;
+  std::vector<Diagnostic> diags;
+  bool ok() const { return !has_errors(diags); }
+};
+
+PackageBuild build_package(const Manifest& m, const BuildOptions& opts);
+
+// Validates one program's two stages with glslang and (when given) Mesa; appends
+// diagnostics, including one for any disagreement between the two.
+void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
+                      std::vector<Diagnostic>* diags);
+
+// Writes DIR/<target>/<program>.<stage>, .<stage>.map.json, (.spv), (.d). Nothing is
+// written when the build has errors. Returns false with *err on an I/O failure.
+bool write_package(const PackageBuild& b, const std::filesystem::path& out_dir, bool depfile,
+                   std::string* err);
+
+}  // namespace sk

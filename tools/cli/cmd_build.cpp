@@ -1,0 +1,104 @@
+// shadekit build: the main job (see build/package_build.h).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "build/package_build.h"
+#include "cli/commands.h"
+#include "validate/mesa_check.h"
+
+namespace sk::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BuildArgs {
+  std::string manifest = "manifest.toml";
+  std::string out = "out";
+  std::vector<std::string> targets, defines, includes;
+  bool depfile = false, spirv = false, no_mesa = false;
+};
+
+void print_table(const PackageBuild& b, const std::vector<Target>& targets, bool mesa) {
+  std::size_t w = 8;
+  for (const auto& p : b.programs) w = std::max(w, p.program.size() + 2);
+  std::string head = fmt::format("{:<{}}", "program", w);
+  for (const auto& t : targets) head += fmt::format("{:<{}}", t.name(), mesa ? 14 : 8);
+  std::cout << head << "time\n";
+  std::string current;
+  std::string row;
+  double ms = 0;
+  auto flush = [&] {
+    if (!current.empty()) std::cout << row << fmt::format("{:.1f} ms\n", ms);
+  };
+  for (const auto& p : b.programs) {
+    if (p.program != current) {
+      flush();
+      current = p.program;
+      row = fmt::format("{:<{}}", p.program, w);
+      ms = 0;
+    }
+    std::string cell = check_name(p.glslang);
+    if (mesa) cell += fmt::format("/{}", check_name(p.mesa));
+    row += fmt::format("{:<{}}", cell, mesa ? 14 : 8);
+    ms += p.milliseconds;
+  }
+  flush();
+  if (mesa) std::cout << "(cells: glslang/Mesa)\n";
+}
+
+}  // namespace
+
+void add_build(CLI::App& app, Common& common, int* exit_code) {
+  auto args = std::make_shared<BuildArgs>();
+  CLI::App* cmd = app.add_subcommand("build", "Resolve, generate every variant, validate, write DIR/<target>/<program>.<stage>");
+  cmd->add_option("--manifest", args->manifest, "Package manifest")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_option("--target", args->targets, "Target (repeatable); default: the manifest's");
+  cmd->add_option("-D", args->defines, "Define NAME[=VALUE] (repeatable)");
+  cmd->add_option("-I", args->includes, "Extra include folder (repeatable)");
+  cmd->add_flag("--depfile", args->depfile, "Write a Makefile-style .d file beside each output");
+  cmd->add_flag("--spirv", args->spirv, "Also write SPIR-V (.spv) for targets >= 330");
+  cmd->add_flag("--no-mesa", args->no_mesa, "Validate with glslang only");
+  cmd->callback([args, &common, exit_code] {
+    Manifest m = load_manifest(args->manifest);
+    BuildOptions o;
+    o.targets = parse_targets(args->targets);
+    o.defines = parse_defines(args->defines);
+    for (const auto& i : args->includes) o.include_dirs.push_back(fs::absolute(i));
+    o.spirv = args->spirv || m.spirv;
+    std::unique_ptr<MesaValidator> mesa;
+    if (!args->no_mesa) {
+      mesa = std::make_unique<MesaValidator>();
+      o.mesa = mesa.get();
+    }
+    PackageBuild b = build_package(m, o);
+    std::string err;
+    bool wrote = b.ok() && write_package(b, args->out, args->depfile, &err);
+    if (b.ok() && !wrote) b.diags.push_back({"", 0, 0, Severity::Error, err, "output"});
+    const auto& targets = o.targets.empty() ? m.targets : o.targets;
+    if (common.format == Format::Json) {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(format_json(b.diags));
+      auto res = nlohmann::ordered_json::array();
+      for (const auto& p : b.programs)
+        res.push_back({{"program", p.program}, {"target", p.target.name()},
+                       {"glslang", check_name(p.glslang)}, {"mesa", check_name(p.mesa)},
+                       {"mesa_note", p.mesa_note}, {"ms", p.milliseconds}});
+      j["results"] = std::move(res);
+      j["written"] = wrote;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_diagnostics(b.diags, common.format);
+      print_table(b, targets, mesa != nullptr);
+      if (mesa && !mesa->renderer().empty()) std::cout << "Mesa: " << mesa->renderer() << "\n";
+      std::cout << (wrote ? fmt::format("wrote {}/\n", args->out)
+                          : std::string("nothing written (errors above)\n"));
+    }
+    *exit_code = wrote ? exit_code_for(b.diags) : 1;
+  });
+}
+
+}  // namespace sk::cli

@@ -1,0 +1,34 @@
+// The shadekit subcommands. Each registers itself on the CLI11 app and returns its exit
+// code through *exit_code: 0 clean, 1 diagnostics with errors, 2 usage or input errors.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.h"
+#include "common/target.h"
+#include "manifest/manifest.h"
+
+namespace sk::cli {
+
+enum class Format { Text, Json };
+
+struct Common {
+  Format format = Format::Text;
+};
+
+void add_build(CLI::App& app, Common& common, int* exit_code);
+void add_preprocess(CLI::App& app, Common& common, int* exit_code);
+void add_validate(CLI::App& app, Common& common, int* exit_code);
+
+// --target and -D values; throw InputError (exit 2) on a bad one.
+std::vector<Target> parse_targets(const std::vector<std::string>& names);
+Defines parse_defines(const std::vector<std::string>& args);
+
+// Prints diagnostics to stderr, GCC style (text) or nothing (json: the caller embeds them).
+void print_diagnostics(const std::vector<Diagnostic>& ds, Format f);
+// Exit code for a finished command.
+inline int exit_code_for(const std::vector<Diagnostic>& ds) { return has_errors(ds) ? 1 : 0; }
+
+}  // namespace sk::cli

@@ -1,0 +1,133 @@
+#include "generate/prelude.h"
+
+#include <fmt/format.h>
+
+namespace sk {
+
+namespace {
+
+// Field-for-field mirrors of gl_LightSourceParameters, gl_MaterialParameters and
+// gl_LightModelParameters (GLSL 1.20 spec, section 7.5), for targets without them.
+const char* const kMirroredState[] = {
+    "struct sk_LightSourceParameters {",
+    "  vec4 ambient;",
+    "  vec4 diffuse;",
+    "  vec4 specular;",
+    "  vec4 position;",
+    "  vec4 halfVector;",
+    "  vec3 spotDirection;",
+    "  float spotExponent;",
+    "  float spotCutoff;",
+    "  float spotCosCutoff;",
+    "  float constantAttenuation;",
+    "  float linearAttenuation;",
+    "  float quadraticAttenuation;",
+    "};",
+    "uniform sk_LightSourceParameters sk_LightSource[SK_MAX_LIGHTS];",
+    "struct sk_MaterialParameters {",
+    "  vec4 emission;",
+    "  vec4 ambient;",
+    "  vec4 diffuse;",
+    "  vec4 specular;",
+    "  float shininess;",
+    "};",
+    "uniform sk_MaterialParameters sk_FrontMaterial;",
+    "struct sk_LightModelParameters {",
+    "  vec4 ambient;",
+    "};",
+    "uniform sk_LightModelParameters sk_LightModel;",
+    "uniform mat4 sk_ModelViewMatrix;",
+    "uniform mat4 sk_ProjectionMatrix;",
+    "uniform mat4 sk_ModelViewProjectionMatrix;",
+    "uniform mat3 sk_NormalMatrix;",
+};
+
+}  // namespace
+
+Prelude make_prelude(const Target& t, Stage stage, int max_lights) {
+  Prelude p;
+  auto def = [&](std::string n, std::string v) { p.macros.emplace_back(std::move(n), std::move(v)); };
+  const bool vert = stage == Stage::Vertex;
+  def("SK_GLSL_VERSION", fmt::format("{}", t.version));
+  def("SK_ES", t.es ? "1" : "0");
+  def("SK_LEGACY_BUILTINS", t.legacy_builtins() ? "1" : "0");
+  def(vert ? "SK_VERTEX_STAGE" : "SK_FRAGMENT_STAGE", "1");
+  def("SK_MAX_LIGHTS", fmt::format("{}", max_lights));
+
+  // Stage keywords.
+  if (t.legacy_keywords()) {
+    def("SK_ATTRIBUTE", "attribute");
+    def("SK_VARYING", "varying");
+    def("SK_TEXTURE2D(s, uv)", "texture2D(s, uv)");
+  } else {
+    def("SK_ATTRIBUTE", "in");
+    def("SK_VARYING", vert ? "out" : "in");
+    def("SK_TEXTURE2D(s, uv)", "texture(s, uv)");
+  }
+  if (!vert) def("SK_FRAG_COLOR", t.legacy_keywords() ? "gl_FragColor" : "sk_FragColor");
+
+  // Transform, light and material state.
+  if (t.legacy_builtins()) {
+    def("SK_LIGHT_SOURCE(i)", "gl_LightSource[i]");
+    def("SK_FRONT_MATERIAL", "gl_FrontMaterial");
+    def("SK_LIGHT_MODEL", "gl_LightModel");
+    def("SK_MODELVIEW_MATRIX", "gl_ModelViewMatrix");
+    def("SK_PROJECTION_MATRIX", "gl_ProjectionMatrix");
+    def("SK_MODELVIEW_PROJECTION_MATRIX", "gl_ModelViewProjectionMatrix");
+    def("SK_NORMAL_MATRIX", "gl_NormalMatrix");
+    if (vert) {
+      def("SK_VERTEX", "gl_Vertex");
+      def("SK_NORMAL", "gl_Normal");
+      def("SK_MULTI_TEXCOORD0", "gl_MultiTexCoord0");
+      def("SK_FTRANSFORM()", "ftransform()");
+    }
+  } else {
+    def("SK_LIGHT_SOURCE(i)", "sk_LightSource[i]");
+    def("SK_FRONT_MATERIAL", "sk_FrontMaterial");
+    def("SK_LIGHT_MODEL", "sk_LightModel");
+    def("SK_MODELVIEW_MATRIX", "sk_ModelViewMatrix");
+    def("SK_PROJECTION_MATRIX", "sk_ProjectionMatrix");
+    def("SK_MODELVIEW_PROJECTION_MATRIX", "sk_ModelViewProjectionMatrix");
+    def("SK_NORMAL_MATRIX", "sk_NormalMatrix");
+    if (vert) {
+      def("SK_VERTEX", "sk_Vertex");
+      def("SK_NORMAL", "sk_Normal");
+      def("SK_MULTI_TEXCOORD0", "sk_MultiTexCoord0");
+      def("SK_FTRANSFORM()", "(sk_ModelViewProjectionMatrix * sk_Vertex)");
+    }
+  }
+
+  // Declarations.
+  auto& d = p.declarations;
+  if (t.es) {
+    if (vert || t.version >= 300) {
+      d.push_back("precision highp float;");
+    } else {
+      // ES 1.00 fragment shaders may lack highp (GLSL ES 1.00, section 4.5.4).
+      d.push_back("#ifdef GL_FRAGMENT_PRECISION_HIGH");
+      d.push_back("precision highp float;");
+      d.push_back("#else");
+      d.push_back("precision mediump float;");
+      d.push_back("#endif");
+    }
+    d.push_back("precision highp int;");
+  }
+  if (!t.legacy_builtins()) {
+    for (const char* l : kMirroredState) d.push_back(l);
+    if (vert) {
+      const char* inputs[][2] = {{"vec4", "sk_Vertex"}, {"vec3", "sk_Normal"},
+                                 {"vec4", "sk_MultiTexCoord0"}};
+      for (int i = 0; i < 3; ++i) {
+        std::string layout = t.explicit_locations() ? fmt::format("layout(location = {}) ", i) : "";
+        d.push_back(fmt::format("{}{} {} {};", layout, t.legacy_keywords() ? "attribute" : "in",
+                                inputs[i][0], inputs[i][1]));
+      }
+    }
+  }
+  if (!vert && !t.legacy_keywords())
+    d.push_back(fmt::format("{}out vec4 sk_FragColor;",
+                            t.explicit_locations() ? "layout(location = 0) " : ""));
+  return p;
+}
+
+}  // namespace sk

@@ -1,0 +1,46 @@
+// manifest.toml: the package description (parsed with toml++). Every error names
+// manifest.toml:LINE:COL: unknown keys, wrong types, missing files, unknown targets.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/diagnostic.h"
+#include "common/target.h"
+
+namespace sk {
+
+using Defines = std::vector<std::pair<std::string, std::string>>;
+
+struct ProgramSpec {
+  std::string name;
+  std::filesystem::path vertex, fragment;  // absolute
+  Defines defines;                         // program-specific, after the package's
+  std::vector<Target> targets;             // empty: the package's
+  int line = 0;                            // where [[program]] starts in the manifest
+};
+
+struct Manifest {
+  std::filesystem::path path;  // absolute path of manifest.toml
+  std::filesystem::path root;  // its folder
+  std::string display;         // manifest path as diagnostics show it
+  std::string name, version, license, description;
+  std::vector<std::filesystem::path> include_dirs;  // absolute
+  std::vector<Target> targets;
+  Defines defines;
+  bool spirv = false;
+  std::vector<ProgramSpec> programs;
+
+  const std::vector<Target>& targets_of(const ProgramSpec& p) const {
+    return p.targets.empty() ? targets : p.targets;
+  }
+};
+
+// Throws InputError (with file:line:col) on any problem.
+Manifest load_manifest(const std::filesystem::path& path);
+
+// Parses "NAME" or "NAME=VALUE" (the -D syntax); false when NAME is not an identifier.
+bool parse_define(const std::string& arg, std::pair<std::string, std::string>* out);
+
+}  // namespace sk

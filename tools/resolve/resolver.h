@@ -1,0 +1,52 @@
+// The include resolver: #include "path" between modules, flattened into one source with the
+// origin of every line kept, so the generator can write #line directives and a line map.
+#pragma once
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/diagnostic.h"
+#include "common/source_file.h"
+
+namespace sk {
+
+// Files read once per process and shared by every target and stage.
+class SourceCache {
+ public:
+  // Returns the file or null with *err set. Failures are cached too.
+  const SourceFile* get(const std::filesystem::path& absolute, Diagnostic* err);
+
+ private:
+  std::map<std::filesystem::path, std::pair<std::unique_ptr<SourceFile>, Diagnostic>> files_;
+};
+
+struct ResolveOptions {
+  std::vector<std::filesystem::path> include_dirs;  // after the including file's folder
+  // Macros visible to #if while resolving (target macros, -D, manifest defines), in order.
+  std::vector<std::pair<std::string, std::string>> predefines;
+  SourceCache* cache = nullptr;  // optional; a private cache is used when null
+};
+
+struct ResolvedLine {
+  int file;  // index into ResolveResult::files
+  int line;  // 1-based line in that file
+  std::string text;
+  bool extension = false;  // a live top-level #extension: the generator moves it up front
+};
+
+struct ResolveResult {
+  std::vector<std::string> files;             // display paths; 0 is the entry file
+  std::vector<std::filesystem::path> paths;   // absolute paths, same order (the dependencies)
+  std::vector<ResolvedLine> lines;
+  std::vector<Diagnostic> diags;
+  bool ok() const { return !has_errors(diags); }
+};
+
+// Resolves entry (a file path). Errors (missing or cyclic include, angle brackets, a
+// #version in a module, unbalanced #if, unreadable files) land in diags with file:line:col.
+ResolveResult resolve_file(const std::filesystem::path& entry, const ResolveOptions& opts);
+
+}  // namespace sk

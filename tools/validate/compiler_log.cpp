@@ -1,0 +1,80 @@
+#include "validate/compiler_log.h"
+
+#include <regex>
+#include <sstream>
+
+namespace sk {
+
+namespace {
+
+Diagnostic located(const LineMap* map, int out_line, int col, Severity sev, std::string msg,
+                   const char* origin, const std::string& fallback) {
+  Diagnostic d{fallback, out_line, col, sev, std::move(msg), origin};
+  if (map && out_line > 0) {
+    if (auto loc = map->lookup(out_line)) {
+      d.file = loc->file;
+      d.line = loc->line;
+    }
+  }
+  return d;
+}
+
+std::string trim(std::string s) {
+  auto b = s.find_first_not_of(" \t");
+  auto e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+std::vector<Diagnostic> parse_glslang_log(const std::string& log, const LineMap* map,
+                                          const std::string& fallback) {
+  static const std::regex located_re(R"(^(ERROR|WARNING|NOTE|UNIMPLEMENTED|INTERNAL ERROR): (\d+):(\d+)(?::(\d+))?: ?(.*)$)");
+  static const std::regex plain_re(R"(^(ERROR|WARNING|INTERNAL ERROR): ?(.*)$)");
+  std::vector<Diagnostic> out;
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, located_re)) {
+      Severity sev = m[1] == "WARNING" ? Severity::Warning
+                     : m[1] == "NOTE"  ? Severity::Note
+                                       : Severity::Error;
+      int col = m[4].matched ? std::stoi(m[4]) : 0;
+      out.push_back(located(map, std::stoi(m[3]), col, sev, trim(m[5]), "glslang", fallback));
+    } else if (std::regex_match(line, m, plain_re)) {
+      std::string msg = trim(m[2]);
+      // Summary lines repeat what the located lines said.
+      if (msg.find("compilation errors.") != std::string::npos) continue;
+      if (msg.find("No code generated") != std::string::npos) continue;
+      if (msg.empty()) continue;
+      out.push_back({fallback, 0, 0, m[1] == "WARNING" ? Severity::Warning : Severity::Error, msg,
+                     "glslang"});
+    }
+  }
+  return out;
+}
+
+std::vector<Diagnostic> parse_mesa_log(const std::string& log, const LineMap* map,
+                                       const std::string& fallback) {
+  static const std::regex located_re(R"(^(\d+):(\d+)\((\d+)\): (error|warning|preprocessor error|preprocessor warning): ?(.*)$)");
+  static const std::regex plain_re(R"(^(error|warning): ?(.*)$)");
+  std::vector<Diagnostic> out;
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, located_re)) {
+      Severity sev = m[4].str().find("warning") != std::string::npos ? Severity::Warning : Severity::Error;
+      out.push_back(located(map, std::stoi(m[2]), std::stoi(m[3]), sev, trim(m[5]), "mesa", fallback));
+    } else if (std::regex_match(line, m, plain_re)) {
+      out.push_back({fallback, 0, 0, m[1] == "warning" ? Severity::Warning : Severity::Error,
+                     trim(m[2]), "mesa"});
+    } else if (!trim(line).empty()) {
+      out.push_back({fallback, 0, 0, Severity::Note, trim(line), "mesa"});  // status decides
+    }
+  }
+  return out;
+}
+
+}  // namespace sk

@@ -1,0 +1,114 @@
+#include "validate/glslang_check.h"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "validate/compiler_log.h"
+
+namespace sk {
+
+namespace {
+
+struct ProcessInit {
+  ProcessInit() { glslang::InitializeProcess(); }
+  ~ProcessInit() { glslang::FinalizeProcess(); }
+};
+
+void ensure_init() { static ProcessInit init; }
+
+EShLanguage language(Stage s) { return s == Stage::Vertex ? EShLangVertex : EShLangFragment; }
+
+const EShMessages kMessages = static_cast<EShMessages>(EShMsgDefault | EShMsgEnhanced);
+
+// Parses and links; shaders must outlive the program, so both are returned.
+struct Built {
+  std::vector<std::unique_ptr<glslang::TShader>> shaders;
+  std::unique_ptr<glslang::TProgram> program;
+  bool parsed = true, linked = false;
+};
+
+Built build(const Target& t, const std::vector<StageText>& stages, bool spirv,
+            std::vector<Diagnostic>* diags) {
+  ensure_init();
+  Built b;
+  EShMessages msgs = kMessages;
+  if (spirv) msgs = static_cast<EShMessages>(msgs | EShMsgSpvRules);
+  for (const auto& st : stages) {
+    auto sh = std::make_unique<glslang::TShader>(language(st.stage));
+    const char* src = st.text->c_str();
+    sh->setStrings(&src, 1);
+    if (spirv) {
+      // Only for SPIR-V: below 330 these calls make glslang fail (platform notes).
+      sh->setEnvInput(glslang::EShSourceGlsl, language(st.stage), glslang::EShClientOpenGL, 100);
+      sh->setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+      sh->setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+      sh->setAutoMapLocations(true);
+      sh->setAutoMapBindings(true);
+    }
+    int default_version = t.es ? 100 : 110;
+    bool ok = sh->parse(GetDefaultResources(), default_version, false, msgs);
+    if (diags) {
+      auto d = parse_glslang_log(sh->getInfoLog(), st.map, st.label);
+      diags->insert(diags->end(), d.begin(), d.end());
+      if (!ok && !has_errors(d))
+        diags->push_back({st.label, 0, 0, Severity::Error, "glslang rejects this stage", "glslang"});
+    }
+    b.parsed = b.parsed && ok;
+    b.shaders.push_back(std::move(sh));
+  }
+  if (!b.parsed) return b;
+  b.program = std::make_unique<glslang::TProgram>();
+  for (auto& sh : b.shaders) b.program->addShader(sh.get());
+  b.linked = b.program->link(msgs);
+  if (b.linked && spirv) b.linked = b.program->mapIO();
+  if (diags) {
+    std::string label = stages.empty() ? std::string() : stages.back().label;
+    auto d = parse_glslang_log(b.program->getInfoLog(), nullptr, label);
+    for (auto& x : d) x.message = "link: " + x.message;
+    diags->insert(diags->end(), d.begin(), d.end());
+    if (!b.linked && !has_errors(d))
+      diags->push_back({label, 0, 0, Severity::Error, "link: glslang cannot link the program", "glslang"});
+  }
+  return b;
+}
+
+}  // namespace
+
+GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& stages,
+                                bool want_spirv) {
+  GlslangOutcome out;
+  Built b = build(t, stages, false, &out.diags);
+  out.ok = b.parsed && b.linked;
+  if (!out.ok || !want_spirv || t.es || t.version < 330) return out;
+  // SPIR-V for OpenGL: a second parse under SPIR-V rules (locations mapped automatically).
+  Built s = build(t, stages, true, &out.diags);
+  if (!s.parsed || !s.linked) {
+    out.ok = false;
+    return out;
+  }
+  for (const auto& st : stages) {
+    std::vector<std::uint32_t> words;
+    glslang::SpvOptions opts;
+    opts.disableOptimizer = true;
+    glslang::GlslangToSpv(*s.program->getIntermediate(language(st.stage)), words, &opts);
+    out.spirv.push_back(std::move(words));
+  }
+  return out;
+}
+
+std::vector<std::string> glslang_active_uniforms(const Target& t,
+                                                 const std::vector<StageText>& stages) {
+  Built b = build(t, stages, false, nullptr);
+  std::vector<std::string> names;
+  if (!b.linked || !b.program->buildReflection()) return names;
+  for (int i = 0; i < b.program->getNumUniformVariables(); ++i)
+    names.push_back(b.program->getUniform(i).name);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace sk
