@@ -21,6 +21,7 @@ struct Common {
 void add_build(CLI::App& app, Common& common, int* exit_code);
 void add_preprocess(CLI::App& app, Common& common, int* exit_code);
 void add_validate(CLI::App& app, Common& common, int* exit_code);
+void add_bench(CLI::App& app, Common& common, int* exit_code);
 
 // --target and -D values; throw InputError (exit 2) on a bad one.
 std::vector<Target> parse_targets(const std::vector<std::string>& names);

@@ -1,0 +1,1 @@
+target_sources(shadekit_core PRIVATE toolchain_bench.cpp)
