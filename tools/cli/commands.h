@@ -9,6 +9,7 @@
 #include "common/diagnostic.h"
 #include "common/target.h"
 #include "manifest/manifest.h"
+#include "gl/context.h"
 
 namespace sk::cli {
 
@@ -22,6 +23,11 @@ void add_build(CLI::App& app, Common& common, int* exit_code);
 void add_preprocess(CLI::App& app, Common& common, int* exit_code);
 void add_validate(CLI::App& app, Common& common, int* exit_code);
 void add_bench(CLI::App& app, Common& common, int* exit_code);
+void add_eval(CLI::App& app, Common& common, int* exit_code);
+
+// -I folders plus the bundled manifest's include_dirs when ./manifest.toml exists.
+std::vector<std::filesystem::path> module_include_dirs(const std::vector<std::string>& includes);
+gl::Backend parse_backend(const std::string& b);
 
 // --target and -D values; throw InputError (exit 2) on a bad one.
 std::vector<Target> parse_targets(const std::vector<std::string>& names);

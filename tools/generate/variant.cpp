@@ -57,7 +57,7 @@ Variant generate_variant(const VariantRequest& req) {
   ro.predefines.emplace_back("__VERSION__", fmt::format("{}", t.version));
   if (t.es) ro.predefines.emplace_back("GL_ES", "1");
   for (const auto& d : req.defines) ro.predefines.push_back(d);
-  ResolveResult r = resolve_file(req.source, ro);
+  ResolveResult r = req.source_text ? resolve_source(*req.source_text, ro) : resolve_file(req.source, ro);
   v.diags = r.diags;
   v.dependencies = r.paths;
   if (!r.ok()) return v;

@@ -21,6 +21,7 @@ struct VariantRequest {
   std::vector<std::pair<std::string, std::string>> defines;  // -D and manifest, in order
   int max_lights = 8;
   SourceCache* cache = nullptr;
+  const SourceFile* source_text = nullptr;  // when set, used instead of reading `source`
 };
 
 struct Variant {

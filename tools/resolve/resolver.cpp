@@ -64,9 +64,13 @@ class Resolver {
     Diagnostic err;
     const SourceFile* f = cache_->get(abs, &err);
     if (!f) { r_->diags.push_back(err); return; }
-    if (f->text.find_first_not_of(" \t\n") == std::string::npos)
-      error(f->display, 0, 0, "file is empty: a program stage needs at least a main()");
-    process(*f);
+    run(*f);
+  }
+
+  void run(const SourceFile& f) {
+    if (f.text.find_first_not_of(" \t\n") == std::string::npos)
+      error(f.display, 0, 0, "file is empty: a program stage needs at least a main()");
+    process(f);
   }
 
  private:
@@ -255,6 +259,12 @@ class Resolver {
 };
 
 }  // namespace
+
+ResolveResult resolve_source(const SourceFile& entry, const ResolveOptions& opts) {
+  ResolveResult r;
+  Resolver(opts, &r).run(entry);
+  return r;
+}
 
 ResolveResult resolve_file(const fs::path& entry, const ResolveOptions& opts) {
   ResolveResult r;

@@ -48,5 +48,8 @@ struct ResolveResult {
 // Resolves entry (a file path). Errors (missing or cyclic include, angle brackets, a
 // #version in a module, unbalanced #if, unreadable files) land in diags with file:line:col.
 ResolveResult resolve_file(const std::filesystem::path& entry, const ResolveOptions& opts);
+// The same for an entry already in memory (generated test shaders): includes are searched
+// beside entry.path, and entry.display names it in messages.
+ResolveResult resolve_source(const SourceFile& entry, const ResolveOptions& opts);
 
 }  // namespace sk

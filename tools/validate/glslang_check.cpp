@@ -18,7 +18,8 @@ struct ProcessInit {
   ~ProcessInit() { glslang::FinalizeProcess(); }
 };
 
-void ensure_init() { static ProcessInit init; }
+
+void ensure_init() { glslang_init(); }
 
 EShLanguage language(Stage s) { return s == Stage::Vertex ? EShLangVertex : EShLangFragment; }
 
@@ -77,6 +78,8 @@ Built build(const Target& t, const std::vector<StageText>& stages, bool spirv,
 }
 
 }  // namespace
+
+void glslang_init() { static ProcessInit init; }
 
 GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& stages,
                                 bool want_spirv) {

@@ -24,6 +24,9 @@ struct GlslangOutcome {
   std::vector<std::vector<std::uint32_t>> spirv;  // one per stage when asked and ok
 };
 
+// glslang::InitializeProcess once per process (FinalizeProcess at exit).
+void glslang_init();
+
 // Thread-compatible: call from one thread at a time.
 GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& stages,
                                 bool want_spirv);

@@ -1,0 +1,39 @@
+// Function signatures read from a module through glslang's AST: names, parameter names,
+// types and qualifiers, so tests and `shadekit eval` never rely on hand-written lists.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.h"
+
+namespace sk {
+
+struct GlslType {
+  char base = 'f';     // 'f' float, 'i' int, 'u' uint, 'b' bool
+  int components = 1;  // 1..4 (vectors); matrices and structs are not supported here
+  std::string glsl() const;  // "float", "vec3", "ivec2", ...
+};
+
+struct ParamSig {
+  std::string name;
+  GlslType type;
+  bool out = false;  // out or inout
+};
+
+struct FunctionSig {
+  std::string name;
+  GlslType result;
+  bool void_result = false;
+  std::vector<ParamSig> params;
+  bool supported = true;  // false when a parameter or the result is not float/int/vecN
+  int input_components() const;
+};
+
+// Parses `#include "module"` + an empty main for target 450 and lists every function
+// defined (module and its includes). Errors land in *diags.
+std::vector<FunctionSig> read_signatures(const std::string& module,
+                                         const std::vector<std::filesystem::path>& include_dirs,
+                                         std::vector<Diagnostic>* diags);
+
+}  // namespace sk
