@@ -57,9 +57,9 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("build", "Resolve, generate every variant, validate, write DIR/<target>/<program>.<stage>");
   cmd->add_option("--manifest", args->manifest, "Package manifest")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--target", args->targets, "Target (repeatable); default: the manifest's");
-  cmd->add_option("-D", args->defines, "Define NAME[=VALUE] (repeatable)");
-  cmd->add_option("-I", args->includes, "Extra include folder (repeatable)");
+  cmd->add_option("--target", args->targets, "Target (repeatable); default: the manifest's")->allow_extra_args(false);
+  cmd->add_option("-D", args->defines, "Define NAME[=VALUE] (repeatable)")->allow_extra_args(false);
+  cmd->add_option("-I", args->includes, "Extra include folder (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--depfile", args->depfile, "Write a Makefile-style .d file beside each output");
   cmd->add_flag("--spirv", args->spirv, "Also write SPIR-V (.spv) for targets >= 330");
   cmd->add_flag("--no-mesa", args->no_mesa, "Validate with glslang only");

@@ -18,8 +18,8 @@ void add_preprocess(CLI::App& app, Common& common, int* exit_code) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("preprocess", "Print the flattened source of FILE for one target");
   cmd->add_option("FILE", a->file, "Version-neutral stage source")->required();
-  cmd->add_option("-I", a->includes, "Include folder (repeatable)");
-  cmd->add_option("-D", a->defines, "Define NAME[=VALUE] (repeatable)");
+  cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
+  cmd->add_option("-D", a->defines, "Define NAME[=VALUE] (repeatable)")->allow_extra_args(false);
   cmd->add_option("--target", a->target, "Target")->capture_default_str();
   cmd->add_option("--stage", a->stage, "vert or frag (default: from the file name)");
   cmd->add_flag("--line-map", a->line_map, "Print the line map (JSON) instead of the source");

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "build/package_build.h"
 #include "cli/commands.h"
@@ -23,9 +24,9 @@ void add_validate(CLI::App& app, Common& common, int* exit_code) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("validate", "Validate shader files (version-neutral or complete)");
   cmd->add_option("FILE", a->files, "Stage sources")->required();
-  cmd->add_option("-I", a->includes, "Include folder (repeatable)");
-  cmd->add_option("-D", a->defines, "Define NAME[=VALUE] (repeatable)");
-  cmd->add_option("--target", a->targets, "Target (repeatable; default 120 330 450 100es 300es)");
+  cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
+  cmd->add_option("-D", a->defines, "Define NAME[=VALUE] (repeatable)")->allow_extra_args(false);
+  cmd->add_option("--target", a->targets, "Target (repeatable; default 120 330 450 100es 300es)")->allow_extra_args(false);
   cmd->add_option("--stage", a->stage, "vert or frag (default: from each file name)");
   cmd->add_flag("--no-mesa", a->no_mesa, "Validate with glslang only");
   cmd->callback([a, &common, exit_code] {
@@ -50,6 +51,7 @@ void add_validate(CLI::App& app, Common& common, int* exit_code) {
       ins.push_back(std::move(in));
     }
     bool link = ins.size() == 2 && ins[0].stage != ins[1].stage;
+    nlohmann::ordered_json results = nlohmann::ordered_json::array();
     auto run = [&](std::vector<const In*> group, const Target& t) {
       ProgramBuild pb;
       pb.program = fs::path(group.front()->path).filename().string();
@@ -76,7 +78,13 @@ void add_validate(CLI::App& app, Common& common, int* exit_code) {
         status = fmt::format("glslang {}, Mesa {}{}", check_name(pb.glslang), check_name(pb.mesa),
                              pb.mesa == Check::Skipped && !pb.mesa_note.empty() ? " (" + pb.mesa_note + ")" : "");
       }
-      std::cout << fmt::format("{:<8} {:<40} {}\n", t.name(), pb.program + (group.size() == 2 ? " + " + group[1]->path.filename().string() : ""), status);
+      std::string label = pb.program + (group.size() == 2 ? " + " + group[1]->path.filename().string() : "");
+      // In JSON mode stdout carries one JSON document: the results go into it.
+      if (common.format == Format::Json)
+        results.push_back({{"target", t.name()}, {"program", label}, {"glslang", check_name(pb.glslang)},
+                           {"mesa", check_name(pb.mesa)}, {"mesa_note", pb.mesa_note}});
+      else
+        std::cout << fmt::format("{:<8} {:<40} {}\n", t.name(), label, status);
     };
     for (const auto& t : targets) {
       auto usable = [&](const In& in) { return !in.target || *in.target == t; };
@@ -87,7 +95,11 @@ void add_validate(CLI::App& app, Common& common, int* exit_code) {
           if (usable(in)) run({&in}, t);
       }
     }
-    if (common.format == Format::Json) std::cout << format_json(diags) << "\n";
+    if (common.format == Format::Json) {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(format_json(diags));
+      j["results"] = std::move(results);
+      std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+    }
     print_diagnostics(diags, common.format);
     *exit_code = exit_code_for(diags);
   });

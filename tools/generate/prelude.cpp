@@ -111,6 +111,13 @@ Prelude make_prelude(const Target& t, Stage stage, int max_lights) {
       d.push_back("#endif");
     }
     d.push_back("precision highp int;");
+    // Samplers default to lowp in ES fragment shaders, and a lowp sampler returns lowp
+    // texels (Mesa evaluates them in 16-bit floats): ask for highp where it exists.
+    if (!vert) {
+      if (t.version < 300) d.push_back("#ifdef GL_FRAGMENT_PRECISION_HIGH");
+      d.push_back("precision highp sampler2D;");
+      if (t.version < 300) d.push_back("#endif");
+    }
   }
   if (!t.legacy_builtins()) {
     for (const char* l : kMirroredState) d.push_back(l);

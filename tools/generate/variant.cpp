@@ -93,16 +93,11 @@ Variant generate_variant(const VariantRequest& req) {
   const int bias = t.line_directive_names_next_line() ? 0 : 1;
   int prev_file = -1, prev_line = -1;
   for (const auto& l : r.lines) {
-    if (l.extension) {
-      // Moved up front; keep its place so line numbers after it still match.
-      w.source(file_ids[static_cast<std::size_t>(l.file)], l.line, "");
-      prev_file = l.file;
-      prev_line = l.line;
-      continue;
-    }
     if (l.file != prev_file || l.line != prev_line + 1)
       w.directive(gen, fmt::format("#line {} {}", l.line - bias, file_ids[static_cast<std::size_t>(l.file)]));
-    w.source(file_ids[static_cast<std::size_t>(l.file)], l.line, l.text);
+    // A hoisted #extension was moved up front; a blank line keeps its place (and its
+    // #line above), so the line numbers after it still match.
+    w.source(file_ids[static_cast<std::size_t>(l.file)], l.line, l.extension ? "" : l.text);
     prev_file = l.file;
     prev_line = l.line;
   }

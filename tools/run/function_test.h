@@ -1,0 +1,51 @@
+// Running function test files: inputs -> GPU (one draw per test and target, all in one
+// watchdogged child per context) -> comparison with the oracle -> per-test statistics.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gl/context.h"
+#include "run/test_file.h"
+
+namespace sk {
+
+struct Worst {
+  std::string inputs;  // "N=(0,0,1) L=(...)"
+  double gpu = 0, expected = 0, rel = 0;
+};
+
+struct TestOutcome {
+  std::string file, test, target;
+  enum Verdict { Pass, Fail, Skip } verdict = Fail;
+  std::string message;        // why it failed or was skipped
+  int cases = 0;
+  double max_rel = 0, p99_rel = 0, mean_rel = 0, max_abs = 0, max_ulp = 0;
+  int nan = 0, inf = 0, negative = 0, failures = 0, property_failures = 0;
+  std::vector<Worst> worst;   // the worst few, worst first
+  std::string replay_file;    // failing cases as `shadekit eval` CSV
+  double seconds = 0;
+
+  static TestOutcome make(std::string file, std::string test, std::string target,
+                          Verdict v = Fail, std::string message = {}) {
+    TestOutcome r;
+    r.file = std::move(file);
+    r.test = std::move(test);
+    r.target = std::move(target);
+    r.verdict = v;
+    r.message = std::move(message);
+    return r;
+  }
+};
+
+struct RunOptions {
+  gl::Backend backend = gl::Backend::OSMesa;
+  int device = -1;
+  double timeout_seconds = 60;
+  std::vector<std::filesystem::path> include_dirs;
+  std::filesystem::path failures_dir = "test-failures";
+};
+
+std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& file, const RunOptions& o);
+
+}  // namespace sk
