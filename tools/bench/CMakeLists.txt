@@ -1,1 +1,1 @@
-target_sources(shadekit_core PRIVATE toolchain_bench.cpp)
+target_sources(shadekit_core PRIVATE toolchain_bench.cpp runner_bench.cpp)
