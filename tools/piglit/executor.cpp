@@ -58,7 +58,10 @@ class Executor {
     }
     fb_ = std::make_unique<gl::Framebuffer>(
         g_, gl::FramebufferSpec{t_.width, t_.height, gl::ColorFormat::RGBA8, true, 0});
-    if (!fb_->ok()) return fail(0, "framebuffer: " + fb_->error());
+    if (!fb_->ok()) {
+      fail(0, "framebuffer: " + fb_->error());
+      return;
+    }
     fb_->bind();
     reset_state();
     if (!build()) return;

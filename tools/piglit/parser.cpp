@@ -1,6 +1,7 @@
 // .shader_test parser: sections, [require], [vertex data]; [test] lines go to commands.cpp.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>

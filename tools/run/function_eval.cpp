@@ -153,7 +153,9 @@ bool make_eval_jobs(const EvalSpec& s, std::vector<GpuJob>* jobs, std::vector<Di
     if (!generate(s, Stage::Fragment, fragment_source(s, pass), &j.fragment, diags)) return false;
     j.width = w;
     j.height = h;
-    j.inputs = tex;
+    // The last pass takes the textures; earlier ones copy them.
+    if (pass + 1 == jobs_needed(s.fn)) j.inputs = std::move(tex);
+    else j.inputs = tex;
     jobs->push_back(std::move(j));
   }
   return true;

@@ -151,9 +151,11 @@ void compare(Plan& p, const FunctionSig& fn, const std::vector<float>& gpu,
   r.cases = p.spec.cases;
   r.failures = static_cast<int>(failing.size());
   if (!rels.empty()) {
-    std::sort(rels.begin(), rels.end());
-    r.max_rel = rels.back();
-    r.p99_rel = rels[std::min(rels.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(rels.size())))];
+    auto p99 = rels.begin() + static_cast<std::ptrdiff_t>(
+                   std::min(rels.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(rels.size()))));
+    std::nth_element(rels.begin(), p99, rels.end());
+    r.p99_rel = *p99;
+    r.max_rel = *std::max_element(p99, rels.end());
     r.mean_rel = rel_sum / static_cast<double>(rels.size());
   }
   r.worst = worst;

@@ -115,6 +115,9 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
     else if (g.kind == InputGen::Angles) radix.push_back(g.theta_n * g.phi_n);
     else radix.push_back(1);
   }
+  std::vector<const InputGen*> gens(params.size(), nullptr);
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (!is_dir(params[i]->name)) gens[i] = &t.inputs.at(params[i]->name);
   long long product = 1;
   for (int r : radix) product *= r;
   long long total = std::max<long long>(t.count, product);
@@ -128,7 +131,19 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> unit01;
   auto sphere = [&] { return norm({gauss(rng), gauss(rng), gauss(rng)}); };
-  std::map<std::string, V3> current;  // this case's vector values, for "around"
+  // This case's vector values, for "around": parameter index -> value.
+  std::vector<V3> current(params.size(), V3{0, 0, 1});
+  std::vector<int> around_index(params.size(), -1);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    auto it = t.inputs.find(params[i]->name);
+    if (it == t.inputs.end() || it->second.around_param.empty()) continue;
+    for (std::size_t j = 0; j < params.size(); ++j)
+      if (params[j]->name == it->second.around_param) around_index[i] = static_cast<int>(j);
+    if (around_index[i] < 0) {
+      *error = fmt::format("'{}' is around '{}', which is not a parameter", params[i]->name, it->second.around_param);
+      return false;
+    }
+  }
   for (long long c = 0; c < total; ++c) {
     long long idx = c % product;
     std::vector<int> digit(radix.size());
@@ -138,21 +153,18 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
     }
     int k = 0;
     std::size_t ri = hard ? 1 : 0;
-    current.clear();
-    for (const ParamSig* p : params) {
+    for (std::size_t pi_ = 0; pi_ < params.size(); ++pi_) {
+      const ParamSig* p = params[pi_];
       std::vector<double> v(static_cast<std::size_t>(p->type.components), 0.0);
       if (is_dir(p->name)) {
         const auto& trip = dirs[static_cast<std::size_t>(digit[0])];
         const V3& d = p->name == "N" ? trip[0] : p->name == "L" ? trip[1] : trip[2];
         for (int i = 0; i < 3 && i < p->type.components; ++i) v[static_cast<std::size_t>(i)] = d[static_cast<std::size_t>(i)];
       } else {
-        const InputGen& g = t.inputs.at(p->name);
+        const InputGen& g = *gens[pi_];
         int dg = digit[ri++];
         auto axis = [&]() -> V3 {
-          if (!g.around_param.empty()) {
-            auto it = current.find(g.around_param);
-            return it == current.end() ? V3{0, 0, 1} : it->second;
-          }
+          if (around_index[pi_] >= 0) return current[static_cast<std::size_t>(around_index[pi_])];
           return g.around.size() == 3 ? norm({g.around[0], g.around[1], g.around[2]}) : V3{0, 0, 1};
         };
         switch (g.kind) {
@@ -183,7 +195,7 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
           }
         }
       }
-      if (p->type.components == 3) current[p->name] = {v[0], v[1], v[2]};
+      if (p->type.components == 3) current[pi_] = {v[0], v[1], v[2]};
       for (double x : v) (*out)[static_cast<std::size_t>(c) * comps + k++] = static_cast<float>(x);
     }
   }
