@@ -63,14 +63,17 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
     o.include_dirs = module_include_dirs(a->includes);
     o.failures_dir = a->failures;
     std::vector<TestOutcome> all;
-    for (const auto& f : expand(a->paths)) {
-      std::vector<TestOutcome> rs;
-      if (f.extension() == ".shader_test") rs = run_piglit_files({f}, o);
-      else rs = run_function_test_file(f, o);
+    std::vector<fs::path> shader_tests;
+    auto show = [&](const std::vector<TestOutcome>& rs) {
       if (a->format == "text")
-        for (const auto& r : rs) std::cout << format_outcome_text(r);
+        for (const auto& r : rs) std::cout << format_outcome_text(r) << std::flush;
       all.insert(all.end(), rs.begin(), rs.end());
+    };
+    for (const auto& f : expand(a->paths)) {
+      if (f.extension() == ".shader_test") shader_tests.push_back(f);  // one child for all
+      else show(run_function_test_file(f, o));
     }
+    if (!shader_tests.empty()) show(run_piglit_files(shader_tests, o));
     if (a->format == "json") std::cout << outcomes_json(all) << "\n";
     if (a->format == "junit") std::cout << outcomes_junit(all);
     int pass = 0, fail = 0, skip = 0;

@@ -145,7 +145,12 @@ namespace sk::gl {
   X(SK_GL_T(MatrixMode), MatrixMode, false)                                           \
   X(SK_GL_T(LoadMatrixf), LoadMatrixf, false)                                         \
   X(SK_GL_T(LoadIdentity), LoadIdentity, false)                                       \
-  X(SK_GL_T(ShadeModel), ShadeModel, false)
+  X(SK_GL_T(ShadeModel), ShadeModel, false)                                           \
+  X(SK_GL_T(VertexPointer), VertexPointer, false)                                     \
+  X(SK_GL_T(NormalPointer), NormalPointer, false)                                     \
+  X(SK_GL_T(EnableClientState), EnableClientState, false)                             \
+  X(SK_GL_T(DisableClientState), DisableClientState, false)                           \
+  X(SK_GL_T(ColorMaterial), ColorMaterial, false)
 
 // Members are named without the "gl" prefix: gl.Clear(GL_COLOR_BUFFER_BIT).
 struct Functions {

@@ -8,9 +8,10 @@
 
 #include "lint/lint.h"
 
+#include <glslang/Include/Common.h>
+
 namespace glslang {
 class TIntermediate;
-struct TSourceLoc;
 }  // namespace glslang
 
 namespace sk::lint {
@@ -45,6 +46,7 @@ struct StageCtx {
   std::set<std::pair<std::string, int>>* legacy_lines = nullptr;  // active in 120 / 100es
   std::vector<Finding>* legacy_candidates = nullptr;  // need a legacy variant to hold
   Sink* sink = nullptr;
+  const std::set<std::string>* frag_inputs = nullptr;  // vertex stage: the fragment's inputs
   bool is_prelude(const std::string& file) const { return file.rfind("<shadekit prelude", 0) == 0; }
   // Maps a glslang location; false for the prelude or an unknown line.
   bool locate(const glslang::TSourceLoc& loc, std::string* file, int* line) const;
@@ -63,6 +65,8 @@ void numeric_rules(const StageCtx& c);       // ast_numeric.cpp
 void portability_rules(const StageCtx& c);   // ast_portability.cpp
 void usage_rules(const StageCtx& c);         // ast_usage.cpp (uninitialized, unused)
 void text_rules(const StageCtx& c);          // rules_text.cpp (deprecated, precision, hygiene)
+std::set<std::string> stage_inputs(glslang::TIntermediate* ast);
+std::vector<std::pair<std::string, glslang::TSourceLoc>> declared_uniforms(glslang::TIntermediate* ast);
 
 // suppress.cpp: in-source suppressions of the files seen, then filtering.
 std::vector<Suppression> source_suppressions(const std::vector<ActiveLine>& lines,

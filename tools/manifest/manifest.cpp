@@ -103,7 +103,7 @@ class Loader {
   }
 
   void load(const toml::table& root) {
-    only_keys(root, {"package", "build", "defines", "program"}, "the manifest");
+    only_keys(root, {"package", "build", "defines", "program", "lint"}, "the manifest");
     const toml::node* pkg = root.get("package");
     if (!pkg) fail(root, "the manifest needs a [package] table");
     if (!pkg->is_table()) fail(*pkg, "'package' must be a table");
@@ -139,6 +139,7 @@ class Loader {
       }
     }
     if (const toml::node* d = root.get("defines")) m_->defines = defines(*d, "[defines]");
+    if (const toml::node* l = root.get("lint")) lint(*l);
 
     const toml::node* progs = root.get("program");
     if (!progs) fail(root, "the manifest lists no [[program]]");
@@ -161,6 +162,36 @@ class Loader {
       if (const toml::node* d = t.get("defines")) ps.defines = defines(*d, "[[program]]");
       if (const toml::node* tg = t.get("targets")) ps.targets = targets(*tg, "[[program]]");
       m_->programs.push_back(std::move(ps));
+    }
+  }
+
+  void lint(const toml::node& n) {
+    if (!n.is_table()) fail(n, "'lint' must be a table");
+    const toml::table& lt = *n.as_table();
+    only_keys(lt, {"suppress", "rules"}, "[lint]");
+    if (const toml::node* s = lt.get("suppress")) {
+      const toml::array* a = s->as_array();
+      if (!a) fail(*s, "'suppress' in [lint] must be an array of tables");
+      for (const auto& e : *a) {
+        if (!e.is_table()) fail(e, "a suppression must be a table { rule, file, reason }");
+        const toml::table& t = *e.as_table();
+        only_keys(t, {"rule", "file", "reason"}, "a [lint] suppression");
+        LintSuppressSpec sp{string_at(t, "rule", "a [lint] suppression", true),
+                            string_at(t, "file", "a [lint] suppression", true),
+                            string_at(t, "reason", "a [lint] suppression", true),
+                            static_cast<int>(e.source().begin.line)};
+        if (sp.reason.empty()) fail(e, "a [lint] suppression needs a non-empty 'reason'");
+        m_->lint_suppress.push_back(std::move(sp));
+      }
+    }
+    if (const toml::node* r = lt.get("rules")) {
+      if (!r->is_table()) fail(*r, "'rules' in [lint] must be a table of rule = \"off|warn|error\"");
+      for (auto&& [k, v] : *r->as_table()) {
+        std::string lv = v.is_string() ? v.as_string()->get() : std::string();
+        if (lv != "off" && lv != "warn" && lv != "warning" && lv != "error")
+          fail(v, fmt::format("lint rule '{}' must be \"off\", \"warn\" or \"error\"", k.str()));
+        m_->lint_rules.emplace_back(std::string(k.str()), lv);
+      }
     }
   }
 

@@ -21,6 +21,12 @@ struct ProgramSpec {
   int line = 0;                            // where [[program]] starts in the manifest
 };
 
+// [lint]: suppress = [{ rule, file, reason }], rules = { id = "off|warn|error" }.
+struct LintSuppressSpec {
+  std::string rule, file, reason;
+  int line = 0;
+};
+
 struct Manifest {
   std::filesystem::path path;  // absolute path of manifest.toml
   std::filesystem::path root;  // its folder
@@ -31,6 +37,8 @@ struct Manifest {
   Defines defines;
   bool spirv = false;
   std::vector<ProgramSpec> programs;
+  std::vector<LintSuppressSpec> lint_suppress;
+  std::vector<std::pair<std::string, std::string>> lint_rules;  // rule id -> level
 
   const std::vector<Target>& targets_of(const ProgramSpec& p) const {
     return p.targets.empty() ? targets : p.targets;

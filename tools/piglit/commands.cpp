@@ -66,13 +66,14 @@ bool parse_float(const std::string& tok, float* out) {
 
 namespace {
 
-// Everything after the keyword words, with piglit's "(x, y)" punctuation turned into spaces.
+// Everything after the keyword words, with piglit's "(x, y)" punctuation (and a stray
+// trailing ";", which shader_runner ignores) turned into spaces.
 std::vector<std::string> numbers_after(const std::string& line, std::size_t words) {
   auto tok = split_ws(line);
   std::string rest;
   for (std::size_t k = words; k < tok.size(); ++k) rest += tok[k] + " ";
   for (char& ch : rest)
-    if (ch == '(' || ch == ')' || ch == ',') ch = ' ';
+    if (ch == '(' || ch == ')' || ch == ',' || ch == ';') ch = ' ';
   return split_ws(rest);
 }
 

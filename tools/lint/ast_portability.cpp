@@ -1,0 +1,193 @@
+// Portability rules on glslang's AST: GLSL ES 1.00 loop restrictions (Appendix A, which WebGL
+// enforces), integer operations that legacy targets lack, implicit int-to-float conversions,
+// and names reserved in other GLSL versions.
+#include <glslang/Include/intermediate.h>
+#include <glslang/MachineIndependent/localintermediate.h>
+
+#include <set>
+
+#include "lint/internal.h"
+
+namespace sk::lint {
+
+using namespace glslang;
+
+namespace {
+
+const std::set<std::string>& reserved_words() {
+  static const std::set<std::string> w = {
+      "active", "asm", "buffer", "case", "cast", "class", "coherent", "common", "default",
+      "double", "dvec2", "dvec3", "dvec4", "enum", "extern", "external", "filter", "fixed",
+      "flat", "fvec2", "fvec3", "fvec4", "goto", "half", "hvec2", "hvec3", "hvec4", "inline",
+      "input", "interface", "invariant", "layout", "long", "namespace", "noinline",
+      "noperspective", "output", "packed", "partition", "patch", "precise", "precision",
+      "public", "readonly", "resource", "restrict", "sample", "shared", "short", "sizeof",
+      "smooth", "static", "subroutine", "superp", "switch", "template", "this", "typedef",
+      "uint", "union", "unsigned", "using", "volatile", "writeonly", "lowp", "mediump", "highp",
+      "centroid", "in", "out", "inout", "attribute", "varying", "texture", "image1D", "image2D",
+      "image3D", "atomic_uint"};
+  return w;
+}
+
+bool is_assignment(TOperator op) {
+  switch (op) {
+    case EOpAssign: case EOpAddAssign: case EOpSubAssign: case EOpMulAssign: case EOpDivAssign:
+    case EOpModAssign: case EOpAndAssign: case EOpInclusiveOrAssign: case EOpExclusiveOrAssign:
+    case EOpLeftShiftAssign: case EOpRightShiftAssign: case EOpVectorTimesScalarAssign:
+    case EOpVectorTimesMatrixAssign: case EOpMatrixTimesScalarAssign: case EOpMatrixTimesMatrixAssign:
+      return true;
+    default: return false;
+  }
+}
+
+TIntermSymbol* root_symbol(TIntermTyped* t) {
+  while (auto* b = t->getAsBinaryNode()) t = b->getLeft();
+  return t->getAsSymbolNode();
+}
+
+// Finds writes to one symbol inside a loop body.
+class WriteFinder : public TIntermTraverser {
+ public:
+  explicit WriteFinder(long long id) : id_(id) {}
+  const TIntermNode* hit = nullptr;
+  bool visitBinary(TVisit, TIntermBinary* n) override {
+    if (is_assignment(n->getOp()))
+      if (auto* s = root_symbol(n->getLeft()); s && s->getId() == id_ && !hit) hit = n;
+    return true;
+  }
+  bool visitUnary(TVisit, TIntermUnary* n) override {
+    TOperator op = n->getOp();
+    if (op == EOpPreIncrement || op == EOpPostIncrement || op == EOpPreDecrement || op == EOpPostDecrement)
+      if (auto* s = root_symbol(n->getOperand()); s && s->getId() == id_ && !hit) hit = n;
+    return true;
+  }
+
+ private:
+  long long id_;
+};
+
+class Portability : public TIntermTraverser {
+ public:
+  explicit Portability(const StageCtx& c) : TIntermTraverser(true, false, false), c_(c) {
+    const Target& t = c.v->target;
+    es100_ = t.es && t.version == 100;
+    modern_ = !t.legacy_keywords();
+  }
+
+  bool visitLoop(TVisit, TIntermLoop* n) override {
+    if (!es100_) return true;
+    if (!n->testFirst() || !n->getTerminal()) {
+      c_.report("es100-loop-form", n->getLoc(),
+                std::string(n->testFirst() ? "a while loop" : "a do-while loop") +
+                    " in a GLSL ES 1.00 variant: WebGL 1 accepts only for-loops with a constant bound");
+      return true;
+    }
+    auto* test = n->getTest() ? n->getTest()->getAsBinaryNode() : nullptr;
+    TIntermSymbol* index = nullptr;
+    if (test) {
+      TIntermTyped* L = test->getLeft();
+      TIntermTyped* R = test->getRight();
+      if (L->getAsSymbolNode() && R->getAsConstantUnion()) index = L->getAsSymbolNode();
+      else if (R->getAsSymbolNode() && L->getAsConstantUnion()) index = R->getAsSymbolNode();
+      else if (L->getAsSymbolNode() || R->getAsSymbolNode())
+        c_.report("es100-loop-bound", n->getTest()->getLoc(),
+                  "the loop condition does not compare the index with a constant expression "
+                  "(GLSL ES 1.00 Appendix A; WebGL 1 rejects it)");
+      else
+        c_.report("es100-loop-form", n->getTest()->getLoc(), "the loop condition is not 'index op constant'");
+    }
+    if (!index) return true;
+    if (n->getBody()) {
+      WriteFinder w(index->getId());
+      n->getBody()->traverse(&w);
+      if (w.hit)
+        c_.report("es100-loop-index-modified", w.hit->getLoc(),
+                  "loop index '" + std::string(index->getName().c_str()) +
+                      "' is modified in the loop body (GLSL ES 1.00 Appendix A; WebGL 1 rejects it)");
+    }
+    return true;
+  }
+
+  bool visitBinary(TVisit, TIntermBinary* n) override {
+    switch (n->getOp()) {
+      case EOpMod: case EOpModAssign:
+        if (n->getType().getBasicType() == EbtFloat) break;
+        [[fallthrough]];
+      case EOpAnd: case EOpInclusiveOr: case EOpExclusiveOr: case EOpLeftShift: case EOpRightShift:
+      case EOpAndAssign: case EOpInclusiveOrAssign: case EOpExclusiveOrAssign:
+      case EOpLeftShiftAssign: case EOpRightShiftAssign:
+        legacy(n->getLoc(), "the integer operator '" + std::string(op_text(n->getOp())) + "'");
+        break;
+      default: break;
+    }
+    return true;
+  }
+
+  bool visitUnary(TVisit, TIntermUnary* n) override {
+    if (n->getOp() == EOpBitwiseNot) legacy(n->getLoc(), "the operator '~'");
+    if (n->getOp() == EOpConvIntToFloat || n->getOp() == EOpConvUintToFloat) {
+      // glslang gives an implicit conversion the operand's location; an explicit float(i)
+      // has the constructor's.
+      const TSourceLoc& a = n->getLoc();
+      const TSourceLoc& b = n->getOperand()->getLoc();
+      if (a.line == b.line && a.column == b.column && !n->getOperand()->getAsConstantUnion())
+        c_.report("implicit-int-to-float", a,
+                  "an int converted to float implicitly: an error in GLSL ES and GLSL 1.10");
+    }
+    return true;
+  }
+
+  void visitSymbol(TIntermSymbol* s) override {
+    if (s->getType().getBasicType() == EbtUint && s->getQualifier().storage != EvqConst)
+      legacy(s->getLoc(), "the type uint");
+    std::string name = s->getName().c_str();
+    if (reserved_words().count(name) && seen_.insert(s->getId()).second)
+      c_.report("reserved-name", s->getLoc(), "'" + name + "' is a keyword or reserved word in other GLSL versions");
+  }
+
+  bool visitAggregate(TVisit, TIntermAggregate* n) override {
+    if (n->getOp() == EOpFunction) {
+      std::string name = n->getName().c_str();
+      name = name.substr(0, name.find('('));
+      if (reserved_words().count(name))
+        c_.report("reserved-name", n->getLoc(), "'" + name + "' is a keyword or reserved word in other GLSL versions");
+    }
+    return true;
+  }
+
+ private:
+  static const char* op_text(TOperator op) {
+    switch (op) {
+      case EOpMod: case EOpModAssign: return "%";
+      case EOpAnd: case EOpAndAssign: return "&";
+      case EOpInclusiveOr: case EOpInclusiveOrAssign: return "|";
+      case EOpExclusiveOr: case EOpExclusiveOrAssign: return "^";
+      case EOpLeftShift: case EOpLeftShiftAssign: return "<<";
+      default: return ">>";
+    }
+  }
+  // Only modern variants compile these; the driver keeps the finding when the same line is
+  // also compiled for a legacy target (120, 100es).
+  void legacy(const TSourceLoc& loc, const std::string& what) {
+    if (!modern_ || !c_.legacy_candidates) return;
+    std::string file;
+    int line = 0;
+    if (!c_.locate(loc, &file, &line)) return;
+    c_.legacy_candidates->push_back({"legacy-integer-op", Level::Error, file, line, loc.column,
+                                     what + " does not exist in GLSL 1.20 / GLSL ES 1.00, and this "
+                                            "line is also compiled for such a target"});
+  }
+  const StageCtx& c_;
+  bool es100_ = false, modern_ = false;
+  std::set<long long> seen_;
+};
+
+}  // namespace
+
+void portability_rules(const StageCtx& c) {
+  if (!c.ast || !c.ast->getTreeRoot()) return;
+  Portability p(c);
+  c.ast->getTreeRoot()->traverse(&p);
+}
+
+}  // namespace sk::lint
