@@ -1,14 +1,30 @@
-// shadekit/common.glsl: constants and safe math shared by every model.
-// Conventions: vectors are unit length in eye space (see docs/models/README.md).
+// shadekit/common.glsl: constants, safe math and the tangent frame shared by every model.
+// Conventions (docs/shading-models.md, docs/models/README.md): N, L, V (and tangents) are unit
+// vectors in eye space; L points to the light, V to the viewer; H = normalize(L + V). The
+// modules do not normalize their inputs (the fragment stage does, once): the double references
+// in tools/reference normalize, and the tests feed unit vectors rounded to float.
 // Every guard below exists because GLSL leaves the unguarded case undefined or NaN:
 // acos/asin outside [-1, 1], sqrt of a negative, pow with a negative base or pow(0, 0),
-// normalize of a zero vector.
+// normalize of a zero vector, a cross product that vanishes.
+// Valid on GLSL 1.20, 3.30, 4.50, ES 1.00 and ES 3.00: no integers mixed with floats, no
+// bit casts, no loops.
 #ifndef SK_COMMON_GLSL
 #define SK_COMMON_GLSL
 
 #ifndef SK_PI
 #define SK_PI 3.14159265358979
 #endif
+
+// Smallest roughness of Ward and Cook-Torrance (the reference's kMinRoughness): at r = 0 both
+// are a Dirac delta; r = 1e-3 keeps the peak 1/(4 pi r^2) ~ 8e4 and tan^2/r^2 inside float.
+#define SK_MIN_ROUGHNESS 1e-3
+
+// Floor of the denominators with a true pole at the horizon (Ashikhmin-Shirley's
+// (H.L) max(N.L, N.V), Cook-Torrance's N.V): the largest numerator over them is
+// sqrt(10001^2)/(8 pi) ~ 398, and 398 / 1e-35 = 4e37 < FLT_MAX, so the result stays finite.
+// The reference's floor is 1e-300 (double): they differ only where the exact value is
+// above ~4e37, which float cannot hold anyway.
+#define SK_MIN_DENOMINATOR 1e-35
 
 float sk_saturate(float x) { return clamp(x, 0.0, 1.0); }
 
@@ -31,11 +47,68 @@ float sk_pow5(float x) {
   return x2 * x2 * x;
 }
 
-// normalize that returns `fallback` for a vector too short to have a direction
-// (H at L = -V, a projection at V = N).
+// normalize that returns `fallback` for the zero vector (H at L = -V, a projection at V = N),
+// as the reference's normalize_or_zero: v is first divided by its largest |component|, so a
+// tiny but nonzero vector (L + V = 1e-16 for two opposite grazing directions: dot(v, v)
+// would underflow below 1e-38) still gets its direction.
 vec3 sk_safe_normalize(vec3 v, vec3 fallback) {
-  float len2 = dot(v, v);
-  return len2 > 1e-30 ? v * inversesqrt(len2) : fallback;
+  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  if (!(m > 0.0)) return fallback;  // zero (or NaN): no direction
+  vec3 s = v / m;                   // largest component +-1: dot(s, s) in [1, 3]
+  return s * inversesqrt(dot(s, s));
+}
+
+// The lobe rule of Phong and Blinn-Phong (the reference's clamped_pow): max(0, x)^s with
+// 0 whenever x <= 0 -- also at s = 0, which defines pow(0, 0) := 0 (the s -> 0+ limit of the
+// lobe, and what the fixed pipeline does); x a hair above 1 is cut to 1; s < 0 is raised to 0.
+float sk_clamped_pow(float x, float s) {
+  if (!(x > 0.0)) return 0.0;  // outside the lobe; also pow of a negative base (NaN on Mesa)
+  return pow(min(x, 1.0), max(s, 0.0));
+}
+
+// log2(1 - d) for d in [0, 1), accurate when d is small and known to full relative precision
+// (GLSL has no log1p: log2(1.0 - d) would lose d's low digits in the rounding of 1 - d).
+// Series of 2 atanh(z), z = d / (2 - d) <= 1/7 for d <= 0.25 (truncation < 2e-10 relative);
+// above 0.25, 1 - d is exact enough and log2 is used directly.
+float sk_log2_1m(float d) {
+  if (d > 0.25) return log2(max(1.0 - d, 1e-30));  // 1e-30: log2(0) = -inf, then 0 * -inf
+  float z = d / (2.0 - d);
+  float z2 = z * z;
+  float p = 1.0 + z2 * (1.0 / 3.0 + z2 * (1.0 / 5.0 + z2 * (1.0 / 7.0 + z2 * (1.0 / 9.0 + z2 * (1.0 / 11.0)))));
+  return -2.0 * 1.44269504088896 * z * p;  // log2(1 - d) = -2 atanh(z) / ln 2
+}
+
+// x^s for x = 1 - d in (0, 1], s >= 0, given d = 1 - x accurately (a lobe near its peak,
+// where s up to 10000 amplifies any rounding of x by s). exp2(0 * finite) = 1: x^0 = 1.
+float sk_pow_1m(float d, float s) { return exp2(s * sk_log2_1m(clamp(d, 0.0, 1.0))); }
+
+// The lecture's tangent frame t1 = normalize(N x (1,0,0)), t2 = N x t1, made continuous at
+// N = +-x (the reference's tangent_frame, tools/reference/common.h):
+//   w = smoothstep(0.9, 1, |N.x|),  a = (1 - w, w, 0),  t1 = normalize(N x a),  t2 = N x t1.
+// |N.x| <= 0.9: exactly the lecture's frame. At N = +-x: t1 = N x y = +-z, t2 = -y.
+// The field vanishes where N is parallel to a(N), N* = +-(0.934559, 0.355809, 0) (hairy
+// ball: some point must); there (|N x a|^2 < 1e-24) the frame falls back to N x (0,0,1).
+// A zero N gives a zero frame (no NaN).
+void sk_tangent_frame(vec3 N, out vec3 t1, out vec3 t2) {
+  float w = smoothstep(0.9, 1.0, abs(N.x));
+  vec3 c = cross(N, vec3(1.0 - w, w, 0.0));
+  if (dot(c, c) < 1e-24) c = cross(N, vec3(0.0, 0.0, 1.0));  // N parallel to a(N): N*
+  t1 = sk_safe_normalize(c, vec3(0.0));
+  t2 = cross(N, t1);
+}
+
+// Frame from a caller-supplied tangent (e.g. a mesh's tangent attribute): t1 = the tangent
+// made orthogonal to N (Gram-Schmidt), t2 = N x t1. A tangent along N or zero
+// (|t - N (N.t)|^2 < 1e-24 after normalizing) falls back to sk_tangent_frame(N).
+void sk_tangent_frame_from_tangent(vec3 N, vec3 tangent, out vec3 t1, out vec3 t2) {
+  vec3 t = sk_safe_normalize(tangent, vec3(0.0));
+  vec3 p = t - N * dot(N, t);
+  if (dot(p, p) < 1e-24) {
+    sk_tangent_frame(N, t1, t2);
+  } else {
+    t1 = normalize(p);
+    t2 = cross(N, t1);
+  }
 }
 
 #endif  // SK_COMMON_GLSL

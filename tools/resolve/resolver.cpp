@@ -142,8 +142,12 @@ class Resolver {
       bool was_block = in_block;
       std::string code = strip_comments(text, &in_block);
       std::string_view name, rest;
+      // Inactive text is left out of the output (a specialized program carries only what
+      // it uses), except a line that opens or closes a block comment, which the compiler
+      // still reads in a skipped group.
+      bool droppable = !active && !was_block && !in_block;
       if (was_block || !split_directive(code, &name, &rest)) {
-        r_->lines.push_back({idx, line, text, false});
+        if (!droppable) r_->lines.push_back({idx, line, text, false});
         continue;
       }
       int col = static_cast<int>(code.find('#')) + 1;
@@ -167,6 +171,7 @@ class Resolver {
         if (conds.empty()) error(f.display, line, col, "#endif without a matching #if");
         else conds.pop_back();
       } else if (!active) {
+        if (droppable) continue;
         if (name == "include") emit = "// (inactive) " + text;
       } else if (name == "define") {
         define(rest);

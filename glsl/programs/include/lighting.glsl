@@ -1,0 +1,37 @@
+// Program-level lighting: ambient + for each light M_d rho_d diffuse + M_s rho_s specular,
+// the same for every model (the spec's convention: library functions return the geometric
+// factor). Reads the light and material state through the SK_ macros, so the 1.20 variant
+// reads gl_LightSource / gl_FrontMaterial and the core ones the mirrored uniforms.
+#ifndef SK_PROGRAM_LIGHTING_GLSL
+#define SK_PROGRAM_LIGHTING_GLSL
+
+#include "models.glsl"
+
+#ifndef SK_NUM_LIGHTS
+#define SK_NUM_LIGHTS 1
+#endif
+
+// Direction from the surface point at eye-space position P to light i.
+vec3 sk_program_light_vector(int i, vec3 P) {
+  vec4 lp = SK_LIGHT_SOURCE(i).position;
+  // w = 0: a directional light (the fixed pipeline's convention); else a point light.
+  return lp.w == 0.0 ? lp.xyz : lp.xyz - P;
+}
+
+// The ambient term: the light model's and each light's (as the fixed pipeline adds them).
+vec3 sk_program_ambient() {
+  vec3 a = SK_LIGHT_MODEL.ambient.rgb * SK_FRONT_MATERIAL.ambient.rgb + SK_FRONT_MATERIAL.emission.rgb;
+  for (int i = 0; i < SK_NUM_LIGHTS; ++i)
+    a += SK_LIGHT_SOURCE(i).ambient.rgb * SK_FRONT_MATERIAL.ambient.rgb;
+  return a;
+}
+
+// One light's contribution for unit N, L, V.
+vec3 sk_program_light(int i, vec3 N, vec3 L, vec3 V) {
+  vec3 Md = SK_LIGHT_SOURCE(i).diffuse.rgb, Ms = SK_LIGHT_SOURCE(i).specular.rgb;
+  float d = sk_program_diffuse(N, L, V, Ms);
+  float s = sk_program_specular(N, L, V, Ms, SK_FRONT_MATERIAL.shininess);
+  return Md * SK_FRONT_MATERIAL.diffuse.rgb * d + Ms * SK_FRONT_MATERIAL.specular.rgb * s;
+}
+
+#endif  // SK_PROGRAM_LIGHTING_GLSL

@@ -1,0 +1,130 @@
+// Program-level model selection, shared by the uber, specialized and Gouraud programs.
+//
+// Diffuse:  SK_DIFFUSE  = SK_DIFFUSE_LAMBERT | SK_DIFFUSE_OREN_NAYAR |
+//                         SK_DIFFUSE_ASHIKHMIN_SHIRLEY | SK_DIFFUSE_TOON
+// Specular: SK_SPECULAR = SK_SPECULAR_NONE | SK_SPECULAR_PHONG | SK_SPECULAR_BLINN_PHONG |
+//                         SK_SPECULAR_ASHIKHMIN_SHIRLEY | SK_SPECULAR_WARD |
+//                         SK_SPECULAR_COOK_TORRANCE
+// Defined (e.g. -D SK_DIFFUSE=SK_DIFFUSE_OREN_NAYAR): the model is fixed at compile time,
+// only its module is included, and the selector uniform does not exist. Undefined: the
+// uniforms sk_diffuse_model / sk_specular_model choose at run time (the assignment's
+// uber-shader). Parameters: sk_roughness (Oren-Nayar, Ward, Cook-Torrance), sk_nu, sk_nv
+// (Ashikhmin-Shirley), sk_F0 (Fresnel F0; < 0 means "use M_s" as the notes do).
+#ifndef SK_PROGRAM_MODELS_GLSL
+#define SK_PROGRAM_MODELS_GLSL
+
+#define SK_DIFFUSE_LAMBERT 0
+#define SK_DIFFUSE_OREN_NAYAR 1
+#define SK_DIFFUSE_ASHIKHMIN_SHIRLEY 2
+#define SK_DIFFUSE_TOON 3
+#define SK_SPECULAR_NONE 0
+#define SK_SPECULAR_PHONG 1
+#define SK_SPECULAR_BLINN_PHONG 2
+#define SK_SPECULAR_ASHIKHMIN_SHIRLEY 3
+#define SK_SPECULAR_WARD 4
+#define SK_SPECULAR_COOK_TORRANCE 5
+
+// Which modules this program can call: all of them for the uber-program, one each when fixed.
+#if !defined(SK_DIFFUSE) || SK_DIFFUSE == SK_DIFFUSE_LAMBERT
+#define SK_USE_DIFFUSE_LAMBERT 1
+#include "shadekit/lambert.glsl"
+#endif
+#if !defined(SK_DIFFUSE) || SK_DIFFUSE == SK_DIFFUSE_OREN_NAYAR
+#define SK_USE_DIFFUSE_OREN_NAYAR 1
+#include "shadekit/oren_nayar.glsl"
+#endif
+#if !defined(SK_DIFFUSE) || SK_DIFFUSE == SK_DIFFUSE_ASHIKHMIN_SHIRLEY
+#define SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY 1
+#include "shadekit/ashikhmin_shirley.glsl"
+#endif
+#if !defined(SK_DIFFUSE) || SK_DIFFUSE == SK_DIFFUSE_TOON
+#define SK_USE_DIFFUSE_TOON 1
+#include "shadekit/toon.glsl"
+#endif
+#if !defined(SK_SPECULAR) || SK_SPECULAR == SK_SPECULAR_PHONG
+#define SK_USE_SPECULAR_PHONG 1
+#include "shadekit/phong.glsl"
+#endif
+#if !defined(SK_SPECULAR) || SK_SPECULAR == SK_SPECULAR_BLINN_PHONG
+#define SK_USE_SPECULAR_BLINN_PHONG 1
+#include "shadekit/blinn_phong.glsl"
+#endif
+#if !defined(SK_SPECULAR) || SK_SPECULAR == SK_SPECULAR_ASHIKHMIN_SHIRLEY
+#define SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY 1
+#include "shadekit/ashikhmin_shirley.glsl"
+#endif
+#if !defined(SK_SPECULAR) || SK_SPECULAR == SK_SPECULAR_WARD
+#define SK_USE_SPECULAR_WARD 1
+#include "shadekit/ward.glsl"
+#endif
+#if !defined(SK_SPECULAR) || SK_SPECULAR == SK_SPECULAR_COOK_TORRANCE
+#define SK_USE_SPECULAR_COOK_TORRANCE 1
+#include "shadekit/cook_torrance.glsl"
+#endif
+
+#ifdef SK_DIFFUSE
+#define SK_DIFFUSE_MODEL SK_DIFFUSE
+#else
+uniform int sk_diffuse_model;
+#define SK_DIFFUSE_MODEL sk_diffuse_model
+#endif
+#ifdef SK_SPECULAR
+#define SK_SPECULAR_MODEL SK_SPECULAR
+#else
+uniform int sk_specular_model;
+#define SK_SPECULAR_MODEL sk_specular_model
+#endif
+
+#if defined(SK_USE_DIFFUSE_OREN_NAYAR) || defined(SK_USE_SPECULAR_WARD) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
+uniform float sk_roughness;
+#endif
+#if defined(SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
+uniform float sk_F0;
+// The notes bind F0 to M_s (a colour); the scalar models take its mean.
+float sk_program_F0(vec3 Ms) { return sk_F0 >= 0.0 ? sk_F0 : (Ms.r + Ms.g + Ms.b) / 3.0; }
+#endif
+#if defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY)
+uniform float sk_nu;
+uniform float sk_nv;
+#endif
+
+// Geometric diffuse factor of the selected model (everything but M_d rho_d).
+float sk_program_diffuse(vec3 N, vec3 L, vec3 V, vec3 Ms) {
+  float d = 0.0;
+#ifdef SK_USE_DIFFUSE_LAMBERT
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_LAMBERT) d = sk_lambert(N, L);
+#endif
+#ifdef SK_USE_DIFFUSE_OREN_NAYAR
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_OREN_NAYAR) d = sk_oren_nayar(N, L, V, sk_roughness);
+#endif
+#ifdef SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_ASHIKHMIN_SHIRLEY) d = sk_ashikhmin_shirley_diffuse(N, L, V, sk_program_F0(Ms));
+#endif
+#ifdef SK_USE_DIFFUSE_TOON
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_TOON) d = sk_toon(N, L);
+#endif
+  return d;
+}
+
+// Geometric specular factor of the selected model (everything but M_s rho_s).
+float sk_program_specular(vec3 N, vec3 L, vec3 V, vec3 Ms, float shininess) {
+  float s = 0.0;
+#ifdef SK_USE_SPECULAR_PHONG
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_PHONG) s = sk_phong(N, L, V, shininess);
+#endif
+#ifdef SK_USE_SPECULAR_BLINN_PHONG
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_BLINN_PHONG) s = sk_blinn_phong(N, L, V, shininess);
+#endif
+#ifdef SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_ASHIKHMIN_SHIRLEY) s = sk_ashikhmin_shirley_specular(N, L, V, sk_nu, sk_nv, sk_program_F0(Ms));
+#endif
+#ifdef SK_USE_SPECULAR_WARD
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_WARD) s = sk_ward(N, L, V, sk_roughness);
+#endif
+#ifdef SK_USE_SPECULAR_COOK_TORRANCE
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_COOK_TORRANCE) s = sk_cook_torrance(N, L, V, sk_roughness, sk_program_F0(Ms));
+#endif
+  return s;
+}
+
+#endif  // SK_PROGRAM_MODELS_GLSL

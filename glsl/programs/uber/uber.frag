@@ -1,0 +1,21 @@
+// The assignment's uber-program, fragment stage: per-pixel lighting with the diffuse and
+// specular models chosen by uniforms (or fixed by -D SK_DIFFUSE / SK_SPECULAR: see
+// glsl/programs/include/models.glsl).
+#include "../include/lighting.glsl"
+
+SK_VARYING vec3 v_normal;
+SK_VARYING vec3 v_view;
+SK_VARYING vec3 v_light[SK_NUM_LIGHTS];
+
+void main() {
+  // Interpolated unit vectors are not unit (lecture): normalize again. A zero normal (a
+  // degenerate triangle) falls back to facing the viewer.
+  vec3 N = sk_safe_normalize(v_normal, vec3(0.0, 0.0, 1.0));
+  vec3 V = sk_safe_normalize(v_view, vec3(0.0, 0.0, 1.0));
+  vec3 color = sk_program_ambient();
+  for (int i = 0; i < SK_NUM_LIGHTS; ++i) {
+    vec3 L = sk_safe_normalize(v_light[i], N);
+    color += sk_program_light(i, N, L, V);
+  }
+  SK_FRAG_COLOR = vec4(color, SK_FRONT_MATERIAL.diffuse.a);
+}

@@ -1,0 +1,25 @@
+// shadekit/blinn_phong.glsl: Blinn's specular term (J. F. Blinn, "Models of Light Reflection
+// for Computer Synthesized Pictures", SIGGRAPH 1977; the lecture's I = M_s rho_s max(0, N.H)^s,
+// the term OpenGL's fixed pipeline evaluates per vertex).
+//   sk_blinn_phong(N, L, V, shininess) = max(0, N.H)^s,  H = normalize(L + V),  0 when N.L <= 0.
+// N, L, V unit; shininess s in [0, 10000]. The caller multiplies by M_s rho_s.
+// Hard cases (as the reference, tools/reference/lambert_phong.h):
+// - N.L <= 0 -> 0; L = -V: H undefined (L + V = 0) -> no highlight, 0; N.H <= 0 -> 0, also at
+//   s = 0 (pow(0, 0) := 0); N.H a hair above 1 -> 1; s < 0 is raised to 0.
+// - Large s amplifies the rounding of N.H by s: the lobe uses d = 1 - N.H = |H - N|^2 / 2
+//   (no cancellation near the peak) and x^s = exp2(s log2(1 - d)) (common.glsl).
+#ifndef SK_BLINN_PHONG_GLSL
+#define SK_BLINN_PHONG_GLSL
+
+#include "common.glsl"
+
+float sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) {
+  if (!(dot(N, L) > 0.0)) return 0.0;              // light below the horizon
+  vec3 H = sk_safe_normalize(L + V, vec3(0.0));     // zero at L = -V: N.H = 0 below
+  float x = dot(N, H);
+  if (!(x > 0.0)) return 0.0;                       // outside the lobe (pow rule: also s = 0)
+  vec3 e = H - N;
+  return sk_pow_1m(0.5 * dot(e, e), max(shininess, 0.0));  // 1 - N.H without cancellation
+}
+
+#endif  // SK_BLINN_PHONG_GLSL

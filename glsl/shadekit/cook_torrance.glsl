@@ -1,0 +1,54 @@
+// shadekit/cook_torrance.glsl: the Cook-Torrance specular term.
+// Source: R. L. Cook and K. E. Torrance, "A Reflectance Model for Computer Graphics",
+// SIGGRAPH 1981 / ACM TOG 1982 (eqs. for G and the Beckmann D), in the lecture's form:
+//   I/(M_s rho_s) = max(0, N.L) F G R / ((N.V)(N.L))
+//   F = fresnel(H.V) (Schlick, F0),  G = min(1, 2(N.H)(N.V)/(H.V), 2(N.H)(N.L)/(H.V)),
+//   R = exp(-(tan(alpha)/r)^2) / (r^2 (N.H)^4),  alpha = angle between N and H.
+// As in the lecture R has NO 1/pi: it is pi times the usual Beckmann D (documented in
+// docs/models/cook_torrance.md). The lecture puts only rho_s in front; the package multiplies
+// by M_s rho_s.
+//   sk_cook_torrance(N, L, V, roughness, F0): N, L, V unit; r in [0, 1]; F0 in [0, 1].
+// Hard cases (as the reference, tools/reference/cook_torrance.h):
+// - N.L <= 0 or N.V <= 0 -> 0; for N.L > 0, max(0,N.L)/(N.L) = 1 cancels exactly.
+// - G/(N.V) by cases, never 0/0: G = 2(N.H)(N.V)/(H.V) -> 2(N.H)/(H.V); G = 2(N.H)(N.L)/(H.V)
+//   -> 2(N.H)/(H.V) (N.L/N.V) with N.L < N.V; G = 1 -> 1/(N.V) with N.V >= (H.V)/(2 N.H).
+//   H.V and N.V are floored at SK_MIN_DENOMINATOR (the pole at L -> -V, both grazing).
+// - r below SK_MIN_ROUGHNESS = 1e-3 (r = 0 included) is raised to it.
+// - tan^2 = |N x H|^2/(N.H)^2 (relative accuracy near H = N, where 1/r^2 = 1e6 amplifies
+//   errors); N.H -> 0 or exp underflowing to 0 -> the limit 0 (no 0/0 with (N.H)^4 = 0).
+// - F0 clamped to [0, 1].
+#ifndef SK_COOK_TORRANCE_GLSL
+#define SK_COOK_TORRANCE_GLSL
+
+#include "common.glsl"
+#include "fresnel.glsl"
+
+// G/(N.V) for N.L > 0, N.V > 0 (the reference's cook_torrance_g_over_nv).
+float sk_cook_torrance_g_over_nv(float cos_h, float cos_l, float cos_v, float h_dot_v) {
+  float masking = 2.0 * cos_h / max(h_dot_v, SK_MIN_DENOMINATOR);  // G_v / (N.V)
+  float g_v = masking * cos_v;
+  float g_l = masking * cos_l;
+  if (g_v <= g_l && g_v <= 1.0) return masking;          // G = g_v: N.V cancels exactly
+  if (g_l <= 1.0) return masking * (cos_l / cos_v);      // G = g_l < g_v: N.L/N.V < 1
+  return 1.0 / max(cos_v, SK_MIN_DENOMINATOR);           // G = 1
+}
+
+float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
+  float cos_l = dot(N, L);
+  float cos_v = dot(N, V);
+  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
+  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  float c = min(dot(N, H), 1.0);
+  float h_dot_v = dot(H, V);
+  float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
+  float r2 = r * r;
+  float c2 = c * c;
+  if (!(c2 > 0.0)) return 0.0;                        // N.H underflowed: the limit of R is 0
+  vec3 t = cross(N, H);
+  float gauss = exp(-(dot(t, t) / c2) / r2);          // tan^2 = |N x H|^2 / (N.H)^2
+  if (gauss == 0.0) return 0.0;                       // limit 0; (N.H)^4 may be 0 too
+  float R = gauss / (r2 * c2 * c2);
+  return sk_schlick(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v) * R;
+}
+
+#endif  // SK_COOK_TORRANCE_GLSL

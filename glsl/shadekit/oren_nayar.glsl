@@ -1,0 +1,122 @@
+// shadekit/oren_nayar.glsl: Oren-Nayar rough diffuse reflection.
+// Source: M. Oren and S. K. Nayar, "Generalization of Lambert's Reflectance Model",
+// SIGGRAPH 1994, eqs. 30-32 (full model) and section 4.4 (qualitative model), in the lecture's
+// form (docs/shading-models.md):
+//   I/(M_d rho_d) = max(0, N.L) (C1 + chi + eps),  chi = gamma C2 tan(beta),
+//   eps = (1 - |gamma|) C3 tan((alpha + beta)/2),  alpha/beta = max/min(theta_i, theta_r),
+//   C1 = 1 - 0.5 r^2/(r^2 + 0.33),  C2 = 0.45 r^2/(r^2 + 0.09) (sin(alpha) [- (2 beta/pi)^3 if gamma < 0]),
+//   C3 = 1/8 r^2/(r^2 + 0.09) (4 alpha beta/pi^2)^2.
+// Functions (all (N, L, V, roughness); N, L, V unit, roughness r in [0, 1]):
+//   sk_oren_nayar              notes form: gamma = (V - N(V.N)).(L - N(L.N)) (unnormalized)
+//   sk_oren_nayar_paper        paper form: gamma = cos(delta phi) (normalized projections)
+//   sk_oren_nayar_qualitative  max(0,N.L) (A + B max(0, cos dphi) sin(alpha) tan(beta))
+//   sk_oren_nayar_fast         notes form without acos/atan/tan/sin calls (see below)
+// Hard cases (as the reference, tools/reference/oren_nayar.h):
+// - N.L <= 0 -> 0. r = 0 -> max(0, N.L) exactly (C2 = C3 = 0, C1 = 1).
+// - Angles as atan(|N x X|, N.X): accurate near 0, where acos(1 - e) loses half its digits,
+//   and never an acos of a cosine > 1. Viewer below the horizon: theta_r := pi/2 (N.V := 0),
+//   continuous across N.V = 0.
+// - tan near pi/2: only N.L tan(beta) = sin(beta) N.L/cos(beta) (cos(beta) >= N.L) and
+//   N.L tan((a+b)/2) = N.L (sin_i + sin_r)/(N.L + cos_r) appear; both bounded, no tan call.
+// - V = N or L = N: beta = 0, the value is N.L C1; the paper form's undefined azimuth is 0.
+// - The full model dips below 0 for r > ~0.665 near grazing forward scattering: max(0, .).
+// Fast variant: the sines come from |N x X| (sin = length of the cross product, exact identity),
+// and the two angles needed by C2 and C3 from Abramowitz-Stegun 4.4.46, acos(c) =
+// sqrt(1 - c) P7(c) (|error| <= 2e-8 rad on [0, 1]), with sqrt(1 - c) = sin/sqrt(1 + c)
+// (no cancellation at c ~ 1).
+#ifndef SK_OREN_NAYAR_GLSL
+#define SK_OREN_NAYAR_GLSL
+
+#include "common.glsl"
+
+// acos(c) for c in [0, 1] given s = sin = sqrt(1 - c^2) >= 0, without acos/atan:
+// Abramowitz and Stegun 4.4.46, |error| <= 2e-8 rad.
+float sk_acos_poly(float c, float s) {
+  float p = 1.5707963050 + c * (-0.2145988016 + c * (0.0889789874 + c * (-0.0501743046 +
+            c * (0.0308918810 + c * (-0.0170881256 + c * (0.0066700901 + c * -0.0012624911))))));
+  return s * inversesqrt(1.0 + c) * p;  // sqrt(1 - c) = s / sqrt(1 + c): no cancellation
+}
+
+// max(0, N.L) (C1 + chi + eps) given the geometry (the reference's full_model).
+//   ci = N.L > 0, cr = clamp(N.V, 0, 1), si/sr the sines, ti/tr the angles.
+float sk_oren_nayar_full(float ci, float cr, float si, float sr, float ti, float tr,
+                         float gamma, float roughness) {
+  float alpha = max(ti, tr);
+  float beta = min(ti, tr);
+  float sin_a = ti > tr ? si : sr;
+  float sin_b = ti > tr ? sr : si;
+  float nl_tan_beta = sin_b * (ci / max(ci, cr));      // cos(beta) = max(ci, cr) >= ci > 0
+  float nl_tan_half = (si + sr) * (ci / (ci + cr));    // denominator >= ci > 0
+  float r2 = roughness * roughness;
+  float c1 = 1.0 - 0.5 * r2 / (r2 + 0.33);
+  float k = r2 / (r2 + 0.09);
+  float tbp = 2.0 * beta / SK_PI;
+  float c2 = 0.45 * k * (gamma >= 0.0 ? sin_a : sin_a - tbp * tbp * tbp);
+  float ab = 4.0 * alpha * beta / (SK_PI * SK_PI);
+  float c3 = 0.125 * k * ab * ab;
+  float value = ci * c1 + gamma * c2 * nl_tan_beta + (1.0 - abs(gamma)) * c3 * nl_tan_half;
+  return max(0.0, value);  // the formula dips below 0 near grazing forward scattering
+}
+
+// cos(delta phi): dot of the normalized projections; 0 where one vanishes (V = N, L = N).
+float sk_oren_nayar_cos_dphi(vec3 pl, vec3 pv) {
+  return clamp(dot(sk_safe_normalize(pv, vec3(0.0)), sk_safe_normalize(pl, vec3(0.0))), -1.0, 1.0);
+}
+
+// The shared geometry, exact form: sines from cross products, angles from atan.
+// Returns false when N.L <= 0. Outputs as in sk_oren_nayar_full.
+bool sk_oren_nayar_geometry(vec3 N, vec3 L, vec3 V, out float ci, out float cr, out float si,
+                            out float sr, out float ti, out float tr) {
+  ci = dot(N, L);
+  float cv = dot(N, V);
+  cr = sk_saturate(cv);
+  si = length(cross(N, L));
+  ti = atan(si, ci);
+  // Viewer below the horizon: treated as grazing (theta_r = pi/2, sin = 1).
+  sr = cv > 0.0 ? length(cross(N, V)) : 1.0;
+  tr = cv > 0.0 ? atan(sr, cv) : 0.5 * SK_PI;
+  return ci > 0.0;
+}
+
+float sk_oren_nayar(vec3 N, vec3 L, vec3 V, float roughness) {
+  float ci, cr, si, sr, ti, tr;
+  if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
+  float gamma = clamp(dot(V - N * dot(N, V), L - N * ci), -1.0, 1.0);  // rounding only
+  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, roughness);
+}
+
+float sk_oren_nayar_paper(vec3 N, vec3 L, vec3 V, float roughness) {
+  float ci, cr, si, sr, ti, tr;
+  if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
+  float gamma = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V));
+  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, roughness);
+}
+
+float sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) {
+  float ci, cr, si, sr, ti, tr;
+  if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
+  float cos_dphi = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V));
+  float r2 = roughness * roughness;
+  float a = 1.0 - 0.5 * r2 / (r2 + 0.33);
+  float b = 0.45 * r2 / (r2 + 0.09);
+  float sin_a = ti > tr ? si : sr;
+  float sin_b = ti > tr ? sr : si;
+  return ci * a + b * max(0.0, cos_dphi) * sin_a * (sin_b * (ci / max(ci, cr)));
+}
+
+// Notes form without trigonometric calls: sines from cross products, angles from
+// sk_acos_poly. Same hard-case handling as sk_oren_nayar.
+float sk_oren_nayar_fast(vec3 N, vec3 L, vec3 V, float roughness) {
+  float ci = dot(N, L);
+  if (!(ci > 0.0)) return 0.0;  // light below the horizon
+  float cv = dot(N, V);
+  float cr = sk_saturate(cv);
+  float si = length(cross(N, L));
+  float sr = cv > 0.0 ? length(cross(N, V)) : 1.0;     // viewer below: grazing
+  float ti = sk_acos_poly(min(ci, 1.0), si);
+  float tr = cv > 0.0 ? sk_acos_poly(min(cv, 1.0), sr) : 0.5 * SK_PI;
+  float gamma = clamp(dot(V - N * cv, L - N * ci), -1.0, 1.0);
+  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, roughness);
+}
+
+#endif  // SK_OREN_NAYAR_GLSL

@@ -1,0 +1,27 @@
+// shadekit/phong.glsl: Phong's specular term (B. T. Phong, "Illumination for Computer Generated
+// Pictures", CACM 1975; the lecture's I = M_s rho_s max(0, R.V)^s).
+//   sk_phong(N, L, V, shininess) = max(0, R.V)^s,  R = reflect(-L, N) = 2 (N.L) N - L,
+//   0 when N.L <= 0. N, L, V unit; shininess s in [0, 10000]. The caller multiplies by M_s rho_s.
+// Hard cases (as the reference, tools/reference/lambert_phong.h):
+// - N.L <= 0 -> 0 (light below the horizon); R.V <= 0 -> 0, also at s = 0 (pow(0, 0) := 0,
+//   the lobe rule of sk_clamped_pow); R.V a hair above 1 -> 1; s < 0 is raised to 0.
+// - Large s: x^s amplifies an absolute error e of x = R.V into a relative error s e / x. The
+//   lobe is evaluated from d = 1 - R.V = |R - V|^2 / 2 (no cancellation near the peak, and
+//   insensitive to the float rounding of the input lengths) with x^s = exp2(s log2(1 - d)).
+#ifndef SK_PHONG_GLSL
+#define SK_PHONG_GLSL
+
+#include "common.glsl"
+
+float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
+  float nl = dot(N, L);
+  if (!(nl > 0.0)) return 0.0;  // light below the horizon
+  vec3 R = 2.0 * nl * N - L;     // reflect(-L, N)
+  float x = dot(R, V);
+  if (!(x > 0.0)) return 0.0;    // outside the lobe (pow rule: also at s = 0)
+  vec3 e = R - V;
+  float d = 0.5 * dot(e, e);     // 1 - R.V for unit R, V, computed without cancellation
+  return sk_pow_1m(d, max(shininess, 0.0));  // d clamped to [0, 1] there
+}
+
+#endif  // SK_PHONG_GLSL

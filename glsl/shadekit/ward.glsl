@@ -1,0 +1,75 @@
+// shadekit/ward.glsl: Ward's elliptical Gaussian specular BRDF.
+// Source: G. J. Ward, "Measuring and Modeling Anisotropic Reflection", SIGGRAPH 1992, eqs. 4-5;
+// the anisotropic form as written by B. Walter, "Notes on the Ward BRDF", 2005, eq. 3:
+//   isotropic:   max(0,N.L) exp(-tan^2(alpha)/r^2) / (4 pi r^2 sqrt((N.L)(N.V)))
+//   anisotropic: max(0,N.L) exp(-((H.X/ax)^2 + (H.Y/ay)^2)/(H.N)^2) / (4 pi ax ay sqrt((N.L)(N.V)))
+//   alpha = angle between N and H,  tan^2(alpha) = (1 - (N.H)^2)/(N.H)^2 (no trig call).
+// The lecture puts only M_s in front; the package multiplies by M_s rho_s like every model.
+// Functions:
+//   sk_ward(N, L, V, roughness)                   tan^2 = |N x H|^2/(N.H)^2 (well conditioned)
+//   sk_ward_fast(N, L, V, roughness)              tan^2 = (1 - c^2)/c^2 from c = N.H, one sqrt
+//   sk_ward_anisotropic(N, L, V, X, Y, ax, ay)    X, Y unit tangents of ax, ay
+// N, L, V unit; r, ax, ay in [0, 1]. The other form exp(-2((H.X/ax)^2+(H.Y/ay)^2)/(1 + H.N))
+// seen in GLSL libraries is a different function and is not used.
+// Hard cases (as the reference, tools/reference/ward.h):
+// - N.L <= 0 or N.V <= 0 -> 0. r (ax, ay) below SK_MIN_ROUGHNESS = 1e-3 (r = 0 included) is
+//   raised to it: r = 0 is a Dirac delta.
+// - max(0,N.L)/sqrt((N.L)(N.V)) = sqrt(N.L)/sqrt(N.V): no product of two small cosines
+//   underflows (the product of 1e-20 and 1e-20 is 0 in float); finite for every N.V > 0.
+// - N.H -> 0 (both grazing): tan^2 -> inf, exp -> 0; where (N.H)^2 is 0 the value is the
+//   limit 0 (no inf/0).
+// - tan^2/r^2 amplifies any absolute error of tan^2 by 1/r^2 (1e6 at r = 1e-3): sk_ward takes
+//   tan^2 from the cross product |N x H|^2 (relative accuracy near H = N), not from 1 - c^2.
+#ifndef SK_WARD_GLSL
+#define SK_WARD_GLSL
+
+#include "common.glsl"
+
+float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
+  float cos_l = dot(N, L);
+  float cos_v = dot(N, V);
+  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
+  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  float c = min(dot(N, H), 1.0);
+  float c2 = c * c;
+  if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: exp(-inf) = 0, no inf/0
+  vec3 t = cross(N, H);
+  float tan2 = dot(t, t) / c2;                        // = (1 - c^2)/c^2, no cancellation
+  float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
+  float r2 = r * r;
+  return sqrt(cos_l) / sqrt(cos_v) * exp(-tan2 / r2) / (4.0 * SK_PI * r2);
+}
+
+// The textbook float form: tan^2 = (1 - c^2)/c^2 and cos_l / sqrt(cos_l cos_v) as one
+// inversesqrt. Same guards; the product cos_l cos_v is floored at 1e-37 (it underflows to 0
+// for cosines below ~1e-19, then inversesqrt(0) = inf).
+float sk_ward_fast(vec3 N, vec3 L, vec3 V, float roughness) {
+  float cos_l = dot(N, L);
+  float cos_v = dot(N, V);
+  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
+  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  float c2 = min(dot(N, H), 1.0);
+  c2 *= c2;
+  if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
+  float r = max(roughness, SK_MIN_ROUGHNESS);
+  float r2 = r * r;
+  float tan2 = max(0.0, (1.0 - c2) / c2);             // rounding can make 1 - c2 < 0
+  return cos_l * inversesqrt(max(cos_l * cos_v, 1e-37)) * exp(-tan2 / r2) / (4.0 * SK_PI * r2);
+}
+
+float sk_ward_anisotropic(vec3 N, vec3 L, vec3 V, vec3 X, vec3 Y, float ax, float ay) {
+  float cos_l = dot(N, L);
+  float cos_v = dot(N, V);
+  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
+  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  float c = min(dot(N, H), 1.0);
+  float c2 = c * c;
+  if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
+  float rx = max(ax, SK_MIN_ROUGHNESS);               // a = 0 is a Dirac delta
+  float ry = max(ay, SK_MIN_ROUGHNESS);
+  float hx = dot(H, X) / rx;
+  float hy = dot(H, Y) / ry;
+  return sqrt(cos_l) / sqrt(cos_v) * exp(-(hx * hx + hy * hy) / c2) / (4.0 * SK_PI * rx * ry);
+}
+
+#endif  // SK_WARD_GLSL

@@ -1,0 +1,1 @@
+shadekit_gtest(program_tests SOURCES program_image_test.cpp LIBS shadekit_core)
