@@ -51,8 +51,8 @@ void add_eval(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_option("--backend", a->backend, "osmesa or egl")->capture_default_str();
   cmd->add_option("--device", a->device, "EGL device index (-1: Mesa surfaceless)")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "Seconds before the GPU job is killed")->capture_default_str();
-  cmd->add_option("-I", a->includes, "Include folder (repeatable)");
-  cmd->add_option("-D", a->defines, "Define NAME[=VALUE] (repeatable)");
+  cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
+  cmd->add_option("-D", a->defines, "Define NAME[=VALUE] (repeatable)")->allow_extra_args(false);
   cmd->callback([a, &common, exit_code] {
     std::vector<Diagnostic> diags;
     auto fail = [&](int code) {

@@ -54,7 +54,7 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
   cmd->add_option("--device", a->device, "EGL device index (-1: Mesa surfaceless)")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "Seconds before a GPU job is killed")->capture_default_str();
   cmd->add_option("--failures-dir", a->failures, "Where failing cases are written (CSV for shadekit eval)")->capture_default_str();
-  cmd->add_option("-I", a->includes, "Include folder (repeatable)");
+  cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
   cmd->callback([a, exit_code] {
     RunOptions o;
     o.backend = parse_backend(a->backend);

@@ -62,10 +62,10 @@ class Numeric : public TIntermTraverser {
         if (s.size() != 2) return true;
         Range b = ev_.eval(s[0]->getAsTyped()), e = ev_.eval(s[1]->getAsTyped());
         if (b.may_be_neg())
-          c_.report("pow-domain", n->getLoc(), "pow base is " + about(b, "an expression") +
+          c_.report_call("pow-domain", n->getLoc(), "pow", "pow base is " + about(b, "an expression") +
                                                    ", which can be negative: the result is NaN");
         else if (b.may_be_zero() && e.may_be_zero())
-          c_.report("pow-domain", n->getLoc(), "pow base and exponent can both be 0: pow(0, 0) is undefined");
+          c_.report_call("pow-domain", n->getLoc(), "pow", "pow base and exponent can both be 0: pow(0, 0) is undefined");
         return true;
       }
       case EOpDot: case EOpReflect: case EOpRefract: case EOpFaceForward: {
@@ -103,7 +103,7 @@ class Numeric : public TIntermTraverser {
       case EOpAcos: case EOpAsin: {
         Range r = ev_.eval(a);
         if (r.may_leave_unit())
-          c_.report("acos-domain", n->getLoc(),
+          c_.report_call("acos-domain", n->getLoc(), n->getOp() == EOpAcos ? "acos" : "asin",
                     std::string(n->getOp() == EOpAcos ? "acos" : "asin") + " of " + about(r, "a value") +
                         ", which can leave [-1, 1] (rounding, interpolation): the result is NaN");
         return true;
@@ -113,21 +113,22 @@ class Numeric : public TIntermTraverser {
         bool sq = n->getOp() == EOpSqrt;
         const char* f = sq ? "sqrt" : n->getOp() == EOpInverseSqrt ? "inversesqrt" : n->getOp() == EOpLog ? "log" : "log2";
         if (r.may_be_neg())
-          c_.report("sqrt-domain", n->getLoc(), std::string(f) + " of " + about(r, "a value") +
+          c_.report_call("sqrt-domain", n->getLoc(), f, std::string(f) + " of " + about(r, "a value") +
                                                     ", which can be negative: the result is NaN");
         else if (!sq && r.may_be_zero())
-          c_.report("sqrt-domain", n->getLoc(), std::string(f) + " of " + about(r, "a value") +
+          c_.report_call("sqrt-domain", n->getLoc(), f, std::string(f) + " of " + about(r, "a value") +
                                                     ", which can be 0: the result is infinite");
         return true;
       }
       case EOpNormalize: {
         Range r = ev_.eval(a);
+        if (r.nonzero) return true;
         if (r.fixed_cross)
-          c_.report("normalize-zero", n->getLoc(),
+          c_.report_call("normalize-zero", n->getLoc(), "normalize",
                     "normalize of a cross product with a fixed axis: zero when the other vector is "
                     "parallel to the axis (degenerate tangent frame)");
         else if (r.sum)
-          c_.report("normalize-zero", n->getLoc(),
+          c_.report_call("normalize-zero", n->getLoc(), "normalize",
                     "normalize of " + about(r, "a sum") + " of vectors, which can be the zero vector "
                     "(e.g. L = -V): the result is NaN");
         return true;
@@ -137,7 +138,7 @@ class Numeric : public TIntermTraverser {
         if (r.lo > -1e300 && r.hi < 1e300) {
           double k = std::ceil((r.lo - kPi / 2) / kPi);
           if (kPi / 2 + k * kPi <= r.hi)
-            c_.report("tan-pole", n->getLoc(), "tan of " + about(r, "an angle") +
+            c_.report_call("tan-pole", n->getLoc(), "tan", "tan of " + about(r, "an angle") +
                                                    ", which can reach pi/2: the result is infinite");
         }
         return true;

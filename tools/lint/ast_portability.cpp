@@ -4,6 +4,8 @@
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "lint/internal.h"
@@ -130,7 +132,8 @@ class Portability : public TIntermTraverser {
       // has the constructor's.
       const TSourceLoc& a = n->getLoc();
       const TSourceLoc& b = n->getOperand()->getLoc();
-      if (a.line == b.line && a.column == b.column && !n->getOperand()->getAsConstantUnion())
+      if (a.line == b.line && a.column == b.column && !n->getOperand()->getAsConstantUnion() &&
+          !explicit_constructor(a))
         c_.report("implicit-int-to-float", a,
                   "an int converted to float implicitly: an error in GLSL ES and GLSL 1.10");
     }
@@ -156,6 +159,22 @@ class Portability : public TIntermTraverser {
   }
 
  private:
+  // True when the text before the operand is "float(", "vec3(", ...: an explicit conversion.
+  bool explicit_constructor(const TSourceLoc& at) const {
+    const ActiveLine* l = c_.physical(at.line);
+    if (!l || at.column < 1) return false;
+    const std::string& t = l->text;
+    std::size_t i = std::min(static_cast<std::size_t>(at.column - 1), t.size());
+    while (i > 0 && (t[i - 1] == ' ' || t[i - 1] == '\t')) --i;
+    if (i == 0 || t[i - 1] != '(') return false;
+    --i;
+    while (i > 0 && (t[i - 1] == ' ' || t[i - 1] == '\t')) --i;
+    std::size_t e = i;
+    while (i > 0 && (std::isalnum(static_cast<unsigned char>(t[i - 1])) || t[i - 1] == '_')) --i;
+    std::string w = t.substr(i, e - i);
+    return w == "float" || w.rfind("vec", 0) == 0 || w.rfind("mat", 0) == 0 || w == "double" ||
+           w.rfind("dvec", 0) == 0;
+  }
   static const char* op_text(TOperator op) {
     switch (op) {
       case EOpMod: case EOpModAssign: return "%";

@@ -116,34 +116,37 @@ void usage_rules(const StageCtx& c) {
   const auto& files = c.v->map.files();
   const std::string entry = files.empty() ? std::string()
                             : files[0].rfind("<shadekit prelude", 0) == 0 && files.size() > 1 ? files[1] : files[0];
+  // A library module linted on its own (no main) has no callers to judge by.
+  bool has_main = false;
+  for (auto* f : u.functions) has_main = has_main || base_name(f->getName()) == "main";
   for (auto* f : u.functions) {
     std::string file;
     int line = 0;
     if (!c.locate(f->getLoc(), &file, &line)) continue;
     std::string name = base_name(f->getName());
     if (name == "main") continue;
-    if (file == entry)
+    if (file == entry && has_main)
       c.candidate("unused-function", f->getLoc(), "function '" + name + "' is never called",
                   !u.called.count(f->getName().c_str()));
     if (in_package_dir(file) && name.rfind("sk_", 0) != 0)
       c.report("missing-prefix", f->getLoc(), "public function '" + name + "' lacks the sk_ prefix");
   }
   for (auto* g : u.globals) {
-    std::string file;
-    int line = 0;
-    if (!c.locate(g->getLoc(), &file, &line)) continue;
-    std::string name = g->getName().c_str();
+    std::string file, name = g->getName().c_str();
+    int line = 0, col = 0;
+    if (name.rfind("anon@", 0) == 0 || name.rfind("gl_", 0) == 0 || !c.find_decl(name, &file, &line, &col)) continue;
+    glslang::TSourceLoc loc = g->getLoc();
     auto q = g->getQualifier().storage;
-    if (name.rfind("anon@", 0) == 0) continue;
+    (void)loc;
     if (in_package_dir(file) && name.rfind("sk_", 0) != 0 && name.rfind("SK_", 0) != 0)
-      c.report("missing-prefix", g->getLoc(), "public name '" + name + "' lacks the sk_ prefix");
-    if (q == EvqVaryingIn && c.v->stage == Stage::Fragment && name.rfind("gl_", 0) != 0)
-      c.candidate("unused-varying", g->getLoc(), "fragment input '" + name + "' is never read",
-                  !u.referenced.count(g->getId()));
-    if (q == EvqVaryingOut && c.v->stage == Stage::Vertex && c.frag_inputs && name.rfind("gl_", 0) != 0)
-      c.candidate("unused-varying", g->getLoc(),
-                  "vertex output '" + name + "' is not an input of the fragment stage",
-                  !c.frag_inputs->count(name));
+      c.sink->add("missing-prefix", file, line, col, "public name '" + name + "' lacks the sk_ prefix");
+    if (q == EvqVaryingIn && c.v->stage == Stage::Fragment)
+      c.sink->candidate("unused-varying", file, line, col, "fragment input '" + name + "' is never read",
+                        !u.referenced.count(g->getId()));
+    if (q == EvqVaryingOut && c.v->stage == Stage::Vertex && c.frag_inputs)
+      c.sink->candidate("unused-varying", file, line, col,
+                        "vertex output '" + name + "' is not an input of the fragment stage",
+                        !c.frag_inputs->count(name));
   }
 }
 

@@ -60,6 +60,35 @@ void StageCtx::candidate(const std::string& rule, const glslang::TSourceLoc& loc
   if (locate(loc, &file, &line)) sink->candidate(rule, file, line, loc.column, std::move(msg), holds);
 }
 
+void StageCtx::report_call(const std::string& rule, const glslang::TSourceLoc& loc,
+                           const std::string& fn, std::string msg) const {
+  glslang::TSourceLoc at = loc;
+  if (const ActiveLine* l = physical(loc.line)) {
+    auto p = l->text.rfind(fn, loc.column > 0 ? static_cast<std::size_t>(loc.column - 1) : std::string::npos);
+    if (p != std::string::npos) at.column = static_cast<int>(p) + 1;
+  }
+  report(rule, at, std::move(msg));
+}
+
+const ActiveLine* StageCtx::physical(int out_line) const {
+  auto it = std::lower_bound(lines.begin(), lines.end(), out_line,
+                             [](const ActiveLine& l, int n) { return l.out_line < n; });
+  return it != lines.end() && it->out_line == out_line ? &*it : nullptr;
+}
+
+bool StageCtx::find_decl(const std::string& name, std::string* file, int* line, int* col) const {
+  bool comment = false;
+  for (const auto& l : lines)
+    for (const auto& [c, id] : identifiers(l.text, &comment))
+      if (id == name) {
+        *file = l.file;
+        *line = l.line;
+        *col = c;
+        return true;
+      }
+  return false;
+}
+
 namespace {
 
 EShLanguage language(Stage s) { return s == Stage::Vertex ? EShLangVertex : EShLangFragment; }
@@ -134,9 +163,14 @@ void lint_target(const std::vector<Variant>& stages, Sink* sink, std::vector<Fin
   auto active = active_uniforms(shaders);
   if (!active) return;
   for (auto& c : ctxs)
-    for (const auto& [name, loc] : declared_uniforms(c.ast))
-      c.candidate("unused-uniform", loc, "uniform '" + name + "' is not read by any stage of the program",
-                  !uniform_used(name, *active));
+    for (const auto& [name, loc] : declared_uniforms(c.ast)) {
+      std::string file;
+      int line = 0, col = 0;
+      if (c.find_decl(name, &file, &line, &col))
+        sink->candidate("unused-uniform", file, line, col,
+                        "uniform '" + name + "' is not read by any stage of the program",
+                        !uniform_used(name, *active));
+    }
 }
 
 Level level_of(const std::string& rule, const LintOptions& o) {
@@ -254,12 +288,13 @@ LintReport lint_files(const std::vector<fs::path>& files, const std::vector<Targ
     int ver = 0;
     char prof[16] = "";
     bool complete = std::sscanf(src->text.c_str(), " #version %d %15s", &ver, prof) >= 1;
+    bool es = ver == 100 || std::string(prof) == "es";
     for (const auto& t : targets) {
       Variant v;
       if (complete) {
         // A complete shader is linted once, as the target its #version names.
         if (&t != &targets.front()) continue;
-        v.target = Target{ver, std::string(prof) == "es", std::string(prof) == "compatibility"};
+        v.target = Target{ver, es, std::string(prof) == "compatibility"};
         v.stage = stage;
         v.text = v.text_plain = src->text;
         int id = v.map.add_file(src->display);

@@ -53,6 +53,12 @@ struct StageCtx {
   void report(const std::string& rule, const glslang::TSourceLoc& loc, std::string msg) const;
   void candidate(const std::string& rule, const glslang::TSourceLoc& loc, std::string msg,
                  bool holds) const;
+  // glslang puts a call at its ')': report at the function name instead.
+  void report_call(const std::string& rule, const glslang::TSourceLoc& loc, const std::string& fn,
+                   std::string msg) const;
+  const ActiveLine* physical(int out_line) const;
+  // Linker objects carry no location: the first active user line naming `name`.
+  bool find_decl(const std::string& name, std::string* file, int* line, int* col) const;
 };
 
 // source_scan.cpp: the active user lines (evaluating #if with the variant's macros).

@@ -28,6 +28,12 @@ Range mul(const Range& a, const Range& b) {
   r.lo = *std::min_element(p, p + 4);
   r.hi = *std::max_element(p, p + 4);
   r.zero = a.zero || b.zero;
+  // Nonzero times nonzero is nonzero (underflow is not what this lint is about).
+  if ((a.lo > 0 || a.hi < 0) && (b.lo > 0 || b.hi < 0)) {
+    if (r.lo == 0 && r.hi > 0) r.lo = kTiny;
+    if (r.hi == 0 && r.lo < 0) r.hi = -kTiny;
+    r.zero = false;
+  }
   r.neg = (a.neg || b.neg) && r.lo < 0;
   r.interp = a.interp || b.interp;
   r.why = a.why.empty() ? b.why : a.why;
@@ -51,6 +57,16 @@ Range bounded(double lo, double hi, bool zero, bool neg, const char* why) {
 }
 
 }  // namespace
+
+long long RangeEval::abs_component_of(TIntermTyped* n) const {
+  if (auto* u = n->getAsUnaryNode(); u && u->getOp() == EOpAbs) {
+    TIntermTyped* t = u->getOperand();
+    if (auto* b = t->getAsBinaryNode(); b && (b->getOp() == EOpVectorSwizzle || b->getOp() == EOpIndexDirect))
+      if (auto* s = b->getLeft()->getAsSymbolNode()) return s->getId();
+    return -1;
+  }
+  return eval(n).maxabs_of;
+}
 
 Range Range::of(double lo, double hi) {
   Range r;
@@ -145,6 +161,11 @@ Range RangeEval::symbol(TIntermTyped* n) const {
     r.lo = std::max(r.lo, f.lo);
     r.hi = std::min(r.hi, f.hi);
     if (!f.zero) r.zero = false;
+    if (!std::isnan(f.ne)) r.ne = f.ne;
+    if (f.nonzero) {
+      r.nonzero = true;
+      r.sum = r.fixed_cross = false;
+    }
   }
   return r;
 }
@@ -174,6 +195,8 @@ Range RangeEval::binary(TIntermTyped* n) const {
       if (std::isnan(r.lo)) r.lo = -kInf;
       if (std::isnan(r.hi)) r.hi = kInf;
       r.zero = r.lo <= 0 && r.hi >= 0;
+      // c - x with x != c (a guard such as "x == 1.0 ? ... : a / (1.0 - x)") is not 0.
+      if ((x.lo == x.hi && y.ne == x.lo) || (y.lo == y.hi && x.ne == y.lo)) r.zero = false;
       r.neg = r.lo < 0;
       r.sum = b->getType().isVector();
       r.why = "a difference";
@@ -194,6 +217,11 @@ Range RangeEval::binary(TIntermTyped* n) const {
     }
     case EOpDiv: case EOpDivAssign: {
       Range x = eval(L), y = eval(R);
+      if (auto* ls = L->getAsSymbolNode(); ls && y.maxabs_of == ls->getId() && y.lo > 0) {
+        Range r = bounded(-1, 1, true, true, "");
+        r.nonzero = true;  // v / max|v_i| has a component +-1
+        return r;
+      }
       if (y.lo > 0 || y.hi < 0) {
         Range inv = Range::of(1 / y.hi, 1 / y.lo);
         Range r = mul(x, inv);
@@ -242,7 +270,8 @@ Range RangeEval::unary(TIntermTyped* n) const {
     }
     case EOpSqrt: return bounded(std::sqrt(std::max(a.lo, 0.0)), std::sqrt(std::max(a.hi, 0.0)), a.zero, false, "a square root");
     case EOpInverseSqrt: return bounded(a.hi > 0 ? 1 / std::sqrt(a.hi) : 0.0, a.lo > 0 ? 1 / std::sqrt(a.lo) : kInf, false, false, "an inverse square root");
-    case EOpLength: return bounded(0, kInf, true, false, "a length");
+    case EOpLength: return a.nonzero ? bounded(kTiny, kInf, false, false, "a length")
+                                     : bounded(0, kInf, true, false, "a length");
     case EOpNormalize: return bounded(-1, 1, false, false, "");
     case EOpAbs: {
       double lo = (a.lo <= 0 && a.hi >= 0) ? 0 : std::min(std::fabs(a.lo), std::fabs(a.hi));
@@ -269,7 +298,9 @@ Range RangeEval::aggregate(TIntermTyped* n) const {
   auto arg = [&](std::size_t i) { return i < s.size() ? s[i]->getAsTyped() : nullptr; };
   switch (g->getOp()) {
     case EOpDot: {
-      if (s.size() == 2 && same_symbol(arg(0), arg(1))) return bounded(0, kInf, true, false, "a squared length");
+      if (s.size() == 2 && same_symbol(arg(0), arg(1)))
+        return eval(arg(0)).nonzero ? bounded(kTiny, kInf, false, false, "a squared length")
+                                    : bounded(0, kInf, true, false, "a squared length");
       return bounded(-1 - 1e-6, 1 + 1e-6, true, true, "a dot product");
     }
     case EOpDistance: return bounded(0, kInf, true, false, "a distance");
@@ -281,6 +312,10 @@ Range RangeEval::aggregate(TIntermTyped* n) const {
       r.zero = (x.zero || y.zero) && r.lo <= 0 && r.hi >= 0;
       r.neg = (x.neg || y.neg) && r.lo < 0;
       r.why = x.why.empty() ? y.why : x.why;
+      if (mx) {
+        long long a = abs_component_of(arg(0)), b = abs_component_of(arg(1));
+        if (a >= 0 && a == b) r.maxabs_of = a;
+      }
       return r;
     }
     case EOpClamp: {
@@ -324,58 +359,6 @@ Range RangeEval::aggregate(TIntermTyped* n) const {
       }
       return {};
   }
-}
-
-std::vector<std::pair<long long, Range>> RangeEval::refinements(TIntermTyped* cond, bool truth) const {
-  std::vector<std::pair<long long, Range>> out;
-  auto* b = cond ? cond->getAsBinaryNode() : nullptr;
-  if (!b) return out;
-  TOperator op = b->getOp();
-  if ((op == EOpLogicalAnd && truth) || (op == EOpLogicalOr && !truth)) {
-    out = refinements(b->getLeft(), truth);
-    auto r = refinements(b->getRight(), truth);
-    out.insert(out.end(), r.begin(), r.end());
-    return out;
-  }
-  TIntermTyped* L = b->getLeft();
-  TIntermTyped* R = b->getRight();
-  // Normalize to "sym OP const".
-  bool flip = false;
-  if (!L->getAsSymbolNode() && R->getAsSymbolNode()) {
-    std::swap(L, R);
-    flip = true;
-  }
-  auto* sym = L->getAsSymbolNode();
-  auto* c = R->getAsConstantUnion();
-  if (!sym || !c || c->getConstArray().size() != 1) return out;
-  Range k = eval(R);
-  double v = k.lo;
-  if (flip) {
-    if (op == EOpLessThan) op = EOpGreaterThan;
-    else if (op == EOpGreaterThan) op = EOpLessThan;
-    else if (op == EOpLessThanEqual) op = EOpGreaterThanEqual;
-    else if (op == EOpGreaterThanEqual) op = EOpLessThanEqual;
-  }
-  if (!truth) {
-    if (op == EOpLessThan) op = EOpGreaterThanEqual;
-    else if (op == EOpGreaterThan) op = EOpLessThanEqual;
-    else if (op == EOpLessThanEqual) op = EOpGreaterThan;
-    else if (op == EOpGreaterThanEqual) op = EOpLessThan;
-    else if (op == EOpEqual) op = EOpNotEqual;
-    else if (op == EOpNotEqual) op = EOpEqual;
-  }
-  Range r;
-  r.zero = true;
-  switch (op) {
-    case EOpGreaterThan: r.lo = std::nextafter(v, kInf); break;
-    case EOpGreaterThanEqual: r.lo = v; break;
-    case EOpLessThan: r.hi = std::nextafter(v, -kInf); break;
-    case EOpLessThanEqual: r.hi = v; break;
-    case EOpNotEqual: if (v == 0) r.zero = false; break;
-    default: return out;
-  }
-  out.emplace_back(sym->getId(), r);
-  return out;
 }
 
 }  // namespace sk::lint

@@ -23,6 +23,9 @@ struct Range {
   bool interp = false;  // an interpolated fragment input, not normalized since
   bool sum = false;     // a vector sum or difference (normalize can get a zero vector)
   bool fixed_cross = false;  // cross product with a constant axis
+  bool nonzero = false;      // a vector known not to be the zero vector (guarded)
+  long long maxabs_of = -1;  // max(|v.x|, |v.y|, ...) of the symbol with this id
+  double ne = std::numeric_limits<double>::quiet_NaN();  // a value it is known not to equal
   std::string why;      // "a dot product", "'v_normal'": for messages
 
   static Range of(double lo, double hi);  // constant-like: flags from the interval
@@ -48,6 +51,7 @@ class RangeEval {
   std::vector<std::pair<long long, Range>> refinements(glslang::TIntermTyped* cond, bool truth) const;
 
  private:
+  long long abs_component_of(glslang::TIntermTyped* n) const;
   Range symbol(glslang::TIntermTyped* n) const;
   Range binary(glslang::TIntermTyped* n) const;
   Range unary(glslang::TIntermTyped* n) const;

@@ -86,7 +86,10 @@ void compare(Plan& p, const FunctionSig& fn, const std::vector<float>& gpu,
   std::vector<double> rels;
   std::vector<Worst> worst;
   std::vector<int> failing;
-  auto has = [&](const char* prop) { return std::find(t.properties.begin(), t.properties.end(), prop) != t.properties.end(); };
+  auto has_prop = [&](const char* prop) { return std::find(t.properties.begin(), t.properties.end(), prop) != t.properties.end(); };
+  // Looked up once: the loop below runs for every case.
+  const bool non_negative = has_prop("non_negative"), finite = has_prop("finite");
+  const bool bounded = has_prop("bounds") && t.bounds.has_value(), brdf = has_prop("reciprocity_brdf");
   int nl_offset = -1, k = 0;  // N and L, for reciprocity_brdf
   int n_off = -1;
   for (const auto& pp : fn.params) {
@@ -116,14 +119,14 @@ void compare(Plan& p, const FunctionSig& fn, const std::vector<float>& gpu,
       }
       r.max_abs = std::max(r.max_abs, err);
       r.max_ulp = std::max(r.max_ulp, ulp);
-      if (has("non_negative") && g < 0) ok = false;
-      if (has("finite") && !std::isfinite(g)) ok = false;
-      if (has("bounds") && t.bounds && (g < t.bounds->first || g > t.bounds->second)) ok = false;
+      if (non_negative && g < 0) ok = false;
+      if (finite && !std::isfinite(g)) ok = false;
+      if (bounded && (g < t.bounds->first || g > t.bounds->second)) ok = false;
       if (swapped_gpu) {
         float s = (*swapped_gpu)[static_cast<std::size_t>(c) * rc + i];
         const float* in = &p.spec.inputs[static_cast<std::size_t>(c) * comps];
         double a = g, b = s;
-        if (has("reciprocity_brdf") && n_off >= 0 && nl_offset >= 0) {
+        if (brdf && n_off >= 0 && nl_offset >= 0) {
           // f(L,V)/(N.L) = f(V,L)/(N.V): compare f(L,V) (N.V) with f(V,L) (N.L).
           double nl = 0, nv = 0;
           for (int j = 0; j < 3; ++j) nl += in[n_off + j] * in[nl_offset + j];

@@ -144,9 +144,11 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
       return false;
     }
   }
+  std::vector<int> digit(radix.size());
+  std::vector<double> v;
+  v.reserve(4);
   for (long long c = 0; c < total; ++c) {
     long long idx = c % product;
-    std::vector<int> digit(radix.size());
     for (std::size_t r = radix.size(); r-- > 0;) {
       digit[r] = static_cast<int>(idx % radix[r]);
       idx /= radix[r];
@@ -155,7 +157,7 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
     std::size_t ri = hard ? 1 : 0;
     for (std::size_t pi_ = 0; pi_ < params.size(); ++pi_) {
       const ParamSig* p = params[pi_];
-      std::vector<double> v(static_cast<std::size_t>(p->type.components), 0.0);
+      v.assign(static_cast<std::size_t>(p->type.components), 0.0);
       if (is_dir(p->name)) {
         const auto& trip = dirs[static_cast<std::size_t>(digit[0])];
         const V3& d = p->name == "N" ? trip[0] : p->name == "L" ? trip[1] : trip[2];
