@@ -18,3 +18,20 @@ add_test(NAME runner/failure_report
          COMMAND sh -c "\"$1\" test -I \"$2\" --failures-dir \"$3\" \"$4\" > \"$3/report.txt\"; grep -q '1 of 1000000 cases out of tolerance' \"$3/report.txt\" && grep -q 'nan 1' \"$3/report.txt\" && test -s \"$3/one_nan.one_nan_in_a_million.450.failed.csv\" && tail -n 1 \"$3/report.txt\" | grep -qx '0 passed, 1 failed, 0 skipped'"
                  sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/one_nan.toml)
 set_tests_properties(runner/failure_report PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")
+# The watchdog: a shader that never terminates is killed after --timeout and named; the next
+# test of the file runs in a fresh child and passes.
+add_test(NAME runner/watchdog_kills_a_hung_shader
+         COMMAND sh -c "\"$1\" test -I \"$2\" --timeout 3 --failures-dir \"$3\" \"$4\" > \"$3/hang.txt\"; grep -q 'no result after 3 s' \"$3/hang.txt\" && grep -q 'PASS .*runs after the hang' \"$3/hang.txt\" && tail -n 1 \"$3/hang.txt\" | grep -qx '1 passed, 1 failed, 0 skipped'"
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/hang.toml)
+# shadekit eval: one row per input row, 9 significant digits; CSV errors name the line.
+add_test(NAME runner/eval_csv
+         COMMAND sh -c "\"$1\" eval -I \"$2\" --module planted.glsl --function exact_scale --inputs \"$3/eval_in.csv\" > \"$4/eval_out.csv\" && printf 'result\\n1.5\\n-3.75\\n5.00000008e+29\\n' | cmp - \"$4/eval_out.csv\""
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME runner/eval_bad_header
+         COMMAND sh -c "\"$1\" eval -I \"$2\" --module planted.glsl --function exact_scale --inputs \"$3/eval_bad_header.csv\" 2> \"$4/bad_header.txt\"; test $? -eq 2 && grep -q 'eval_bad_header.csv:1: error: column .y. is not a parameter' \"$4/bad_header.txt\""
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME runner/eval_bad_number
+         COMMAND sh -c "\"$1\" eval -I \"$2\" --module planted.glsl --function exact_scale --inputs \"$3/eval_bad_number.csv\" 2> \"$4/bad_number.txt\"; test $? -eq 2 && grep -q 'eval_bad_number.csv:3: error: .abc. is not a number' \"$4/bad_number.txt\""
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(runner/watchdog_kills_a_hung_shader runner/eval_csv runner/eval_bad_header
+                     runner/eval_bad_number PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   sk::cli::add_eval(app, common, &exit_code);
   sk::cli::add_test(app, common, &exit_code);
   sk::cli::add_lint(app, common, &exit_code);
+  sk::cli::add_render(app, common, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
