@@ -13,6 +13,7 @@ PACKAGES=(
   libosmesa6-dev libegl-dev libegl-mesa0 libopengl-dev
   libglm-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev
+  valgrind
 )
 
 missing=()

@@ -135,8 +135,8 @@ int run_models(const ModelsArgs& a) {
         std::string err;
         std::string stem = (dir / row.impl->fn.name).string();
         std::cerr << "bench: callgrind " << row.impl->label << " on " << row.target.name() << "\n";
-        if (callgrind_run("/proc/self/exe", args, false, stem + ".fn.out", &ir_fn, &err) &&
-            callgrind_run("/proc/self/exe", args, true, stem + ".empty.out", &ir_empty, &err)) {
+        if (callgrind_run(fs::read_symlink("/proc/self/exe").string(), args, false, stem + ".fn.out", &ir_fn, &err) &&
+            callgrind_run(fs::read_symlink("/proc/self/exe").string(), args, true, stem + ".empty.out", &ir_empty, &err)) {
           double px = static_cast<double>(a.callgrind_size) * a.callgrind_size;
           row.ir_per_eval = (ir_fn - ir_empty) / (a.evals * px);
           row.ir_gross = ir_fn / px;

@@ -1,0 +1,161 @@
+// bench*: the SVG writer, peer adapters (when the peer cache exists), timing on a tiny size,
+// the uber/specialized comparison. No timing thresholds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+
+#include "bench/bench_report.h"
+#include "bench/model_bench.h"
+#include "bench/peers.h"
+#include "bench/svg_plot.h"
+#include "bench/uber_bench.h"
+
+namespace sk {
+namespace {
+namespace fs = std::filesystem;
+
+const fs::path kSrc = SHADEKIT_SOURCE_DIR;
+
+ModelBenchOptions tiny() {
+  ModelBenchOptions o;
+  o.targets = {*parse_target("450")};
+  o.size = 16;
+  o.frames = 2;
+  o.warmup = 1;
+  o.evals = 2;
+  o.include_dirs = {kSrc / "glsl"};
+  o.tests_dir = kSrc / "tests" / "functions";
+  o.module_dir = kSrc / "glsl" / "shadekit";
+  o.timeout_seconds = 60;
+  return o;
+}
+
+// Minimal XML well-formedness: every tag closes in order.
+bool well_formed(const std::string& s, std::string* why) {
+  std::vector<std::string> stack;
+  std::size_t i = 0;
+  while ((i = s.find('<', i)) != std::string::npos) {
+    std::size_t j = s.find('>', i);
+    if (j == std::string::npos) return *why = "unterminated tag", false;
+    std::string tag = s.substr(i + 1, j - i - 1);
+    i = j + 1;
+    if (tag.empty()) return *why = "empty tag", false;
+    if (tag[0] == '?' || tag[0] == '!') continue;
+    if (tag[0] == '/') {
+      std::string name = tag.substr(1);
+      if (stack.empty() || stack.back() != name) return *why = "mismatched </" + name + ">", false;
+      stack.pop_back();
+      continue;
+    }
+    if (tag.back() == '/') continue;
+    stack.push_back(tag.substr(0, tag.find_first_of(" \t\n")));
+  }
+  if (!stack.empty()) return *why = "unclosed <" + stack.back() + ">", false;
+  return true;
+}
+
+TEST(bench_svg, one_point_per_row_and_well_formed) {
+  std::vector<PlotPoint> pts = {{"sk_lambert", 0.5, 1e-6, "shadekit"}, {"a <b> & \"c\"", 3.0, 0.0, "lygia"},
+                                {"inf error", 2.0, INFINITY, "stackgl"}, {"sk_ward", 12.0, 3e-3, "shadekit"}};
+  std::string svg = svg_scatter(pts, PlotSpec{"t", "x", "y"});
+  std::string why;
+  EXPECT_TRUE(well_formed(svg, &why)) << why;
+  std::regex point("<circle class=\"point\"");
+  auto n = std::distance(std::sregex_iterator(svg.begin(), svg.end(), point), std::sregex_iterator());
+  EXPECT_EQ(n, static_cast<long>(pts.size()));
+  EXPECT_NE(svg.find("a &lt;b&gt; &amp; &quot;c&quot;"), std::string::npos);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+}
+
+TEST(bench_discovery, finds_every_model_and_variant) {
+  std::vector<Diagnostic> d;
+  auto impls = discover_shadekit(tiny(), &d);
+  std::vector<std::string> names;
+  for (const auto& b : impls) names.push_back(b.fn.name);
+  for (const char* want : {"sk_lambert", "sk_phong", "sk_blinn_phong", "sk_toon", "sk_schlick", "sk_schlick_pow",
+                           "sk_oren_nayar", "sk_oren_nayar_paper", "sk_oren_nayar_qualitative", "sk_oren_nayar_fast",
+                           "sk_ashikhmin_shirley_diffuse", "sk_ashikhmin_shirley_specular", "sk_ward", "sk_ward_fast",
+                           "sk_ward_anisotropic", "sk_cook_torrance"})
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  EXPECT_EQ(names.front(), "sk_lambert");
+}
+
+TEST(bench_timing, finite_positive_numbers_for_a_tiny_size) {
+  ModelBenchOptions o = tiny();
+  o.only = {"sk_lambert", "sk_oren_nayar"};
+  std::vector<Diagnostic> d;
+  std::vector<BenchImpl> impls;
+  for (auto& b : discover_shadekit(o, &d))
+    if (selected(b, o.only)) impls.push_back(b);
+  ASSERT_EQ(impls.size(), 2u);
+  ModelBenchRun run = run_model_bench(impls, o);
+  if (!run.context_error.empty()) GTEST_SKIP() << run.context_error;
+  ASSERT_EQ(run.rows.size(), 2u);
+  for (const auto& r : run.rows) {
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(std::isfinite(r.gross_ns.median) && r.gross_ns.median > 0);
+    EXPECT_TRUE(std::isfinite(r.empty_ns.median) && r.empty_ns.median > 0);
+    EXPECT_TRUE(std::isfinite(r.net_ns.median));
+    EXPECT_GT(r.err.rel_cases, 0);
+    EXPECT_TRUE(std::isfinite(r.err.max_rel));
+  }
+}
+
+TEST(bench_uber, both_numbers_for_every_pair) {
+  ModelBenchOptions o = tiny();
+  o.size = 32;
+  std::vector<Diagnostic> d;
+  std::string renderer;
+  auto rows = run_uber_bench(o, (kSrc / "glsl" / "programs").string(), &d, &renderer);
+  ASSERT_EQ(rows.size(), 24u);
+  if (!rows[0].ok && rows[0].error.find("context") != std::string::npos) GTEST_SKIP() << rows[0].error;
+  for (const auto& r : rows) {
+    ASSERT_TRUE(r.ok) << r.diffuse << " x " << r.specular << ": " << r.error;
+    EXPECT_TRUE(std::isfinite(r.uber_ns.median) && r.uber_ns.median > 0);
+    EXPECT_TRUE(std::isfinite(r.special_ns.median) && r.special_ns.median > 0);
+    EXPECT_GT(r.covered, 0);
+    EXPECT_GT(r.uber_bytes, r.special_bytes);
+  }
+}
+
+TEST(bench_peers, adapters_compile) {
+  const char* env = std::getenv("SHADEKIT_PEER_CACHE");
+  std::vector<fs::path> candidates = {env ? fs::path(env) : fs::path(), kSrc / "build" / ".cache" / "peers",
+                                      fs::path(SHADEKIT_BINARY_DIR) / ".cache" / "peers"};
+  PeerSetup s;
+  for (const auto& c : candidates)
+    if (!c.empty() && !s.available) s = ensure_peers(c, false);
+  if (!s.available) GTEST_SKIP() << "no peer cache (run shadekit bench models once): " << s.status;
+  ModelBenchOptions o = tiny();
+  o.include_dirs.push_back(s.adapters);
+  o.include_dirs.push_back(s.node_modules);
+  std::vector<Diagnostic> d;
+  auto impls = make_peer_impls(s, o, &d);
+  std::string msgs;
+  for (const auto& x : d) msgs += x.message + "\n";
+  EXPECT_EQ(impls.size(), 13u) << msgs;
+  for (const auto& b : impls) {
+    EXPECT_TRUE(b.ref) << b.label;
+    EXPECT_EQ(b.fn.name.rfind("sk_peer_", 0), 0u);
+  }
+}
+
+TEST(bench_peers, glslify_require_renames_the_export) {
+  fs::path dir = fs::temp_directory_path() / "shadekit-glslify-test";
+  fs::create_directories(dir / "nm" / "dep");
+  std::ofstream(dir / "nm" / "dep" / "d.glsl") << "float depFn(float x) { return x; }\n#pragma glslify: export(depFn)\n";
+  std::ofstream(dir / "main.glsl") << "#pragma glslify: local = require(dep/d)\nfloat f(float x) { return local(x); }\n"
+                                      "#pragma glslify: export(f)\n";
+  std::string err;
+  std::string out = glslify_inline(dir / "main.glsl", dir / "nm", "", &err);
+  EXPECT_TRUE(err.empty()) << err;
+  EXPECT_NE(out.find("float local(float x)"), std::string::npos) << out;
+  EXPECT_EQ(out.find("#pragma glslify"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sk
