@@ -11,8 +11,10 @@ option(SHADEKIT_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra)
 if(SHADEKIT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr checks need RTTI of every class they see, and Debian's glslang is built without it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # glslang 12's config needs Threads found first.
