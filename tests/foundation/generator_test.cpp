@@ -106,11 +106,11 @@ TEST(foundationGenerator, LegacyBuiltinsOnlyFor120) {
   for (const char* es : {"100es", "300es"}) {
     const auto* p = find(b, "lambert", es);
     ASSERT_NE(p, nullptr);
-    for (const auto& v : p->stages) EXPECT_NE(v.text.find("precision"), std::string::npos) << es;
+    for (const auto& v : p->stages) EXPECT_NE(v.text.find("\nprecision highp float;"), std::string::npos) << es;
   }
   EXPECT_EQ(find(b, "lambert", "100es")->stages[1].text.rfind("#version 100\n", 0), 0u);
   EXPECT_EQ(find(b, "lambert", "300es")->stages[1].text.rfind("#version 300 es\n", 0), 0u);
-  EXPECT_EQ(f120.find("precision"), std::string::npos);
+  EXPECT_EQ(f120.find("\nprecision "), std::string::npos);  // no precision statements
 }
 
 TEST(foundationGenerator, DeterministicAcrossRunsAndWrites) {

@@ -83,8 +83,8 @@ TEST(foundationResolver, IncludeGuardsAndPragmaOnceHonoured) {
   EXPECT_EQ(count(text, "float g1()"), 1);
   EXPECT_EQ(count(text, "float p_marker()"), 1);
   EXPECT_EQ(count(text, "#pragma once"), 0);
-  EXPECT_EQ(count(text, "missing_behind_guard"), 1);  // kept, but as an inactive comment
-  EXPECT_NE(text.find("// (inactive) #include \"missing_behind_guard.glsl\""), std::string::npos);
+  // Not followed (the file does not exist), and inactive text is left out of the output.
+  EXPECT_EQ(count(text, "missing_behind_guard"), 0);
   EXPECT_EQ(r.files.size(), 5u);  // a, g1, g2, p, q
 }
 
