@@ -157,6 +157,8 @@ bool Framebuffer::read_rgba32f(std::vector<float>& out) const {
   return read(GL_FLOAT, out.data());
 }
 
+bool Framebuffer::read_rgba32f(float* out) const { return read(GL_FLOAT, out); }
+
 bool Framebuffer::read_rgba8(std::vector<std::uint8_t>& out) const {
   out.assign(static_cast<size_t>(spec_.width) * spec_.height * 4, 0);
   return read(GL_UNSIGNED_BYTE, out.data());

@@ -42,6 +42,8 @@ class Framebuffer {
   // out[(y*W + x)*4 + c]. RGBA32F targets read back bit-exactly (glClampColor off where the
   // context has it). Restores the previous framebuffer bindings. False on a GL error.
   bool read_rgba32f(std::vector<float>& out) const;
+  // The same into caller memory of W*H*4 floats (no intermediate copy).
+  bool read_rgba32f(float* out) const;
   // Same as bytes (GL_UNSIGNED_BYTE, converted and clamped by GL for float targets).
   bool read_rgba8(std::vector<std::uint8_t>& out) const;
 

@@ -85,15 +85,14 @@ void draw_job(const gl::Context& ctx, const GpuJob& job, float* out, JobSlot* sl
     gl::FullscreenQuad quad(g, static_cast<GLuint>(pos), ctx.profile() == gl::Profile::Core);
     quad.draw();
   }
-  std::vector<float> px;
-  bool read = fb.read_rgba32f(px);
+  // Straight into the shared memory the parent reads.
+  bool read = fb.read_rgba32f(out);
   g.UseProgram(0);
   g.DeleteProgram(b.program);
   if (!read) {
     copy_str(slot->error, kErrorBytes, "readback failed");
     return;
   }
-  std::memcpy(out, px.data(), px.size() * sizeof(float));
   slot->ok = 1;
 }
 
