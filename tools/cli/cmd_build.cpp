@@ -7,6 +7,7 @@
 
 #include "build/package_build.h"
 #include "cli/commands.h"
+#include "scene/report.h"
 #include "validate/mesa_check.h"
 
 namespace sk::cli {
@@ -20,6 +21,8 @@ struct BuildArgs {
   std::string out = "out";
   std::vector<std::string> targets, defines, includes;
   bool depfile = false, spirv = false, no_mesa = false;
+  std::string scene;  // --scene: build a scene's specialized programs (tools/scene)
+  bool bake_constants = false;
 };
 
 void print_table(const PackageBuild& b, const std::vector<Target>& targets, bool mesa) {
@@ -63,7 +66,29 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--depfile", args->depfile, "Write a Makefile-style .d file beside each output");
   cmd->add_flag("--spirv", args->spirv, "Also write SPIR-V (.spv) for targets >= 330");
   cmd->add_flag("--no-mesa", args->no_mesa, "Validate with glslang only");
+  cmd->add_option("--scene", args->scene, "Build the specialized programs of a scene.toml (docs/scenes.md)");
+  cmd->add_flag("--bake-constants", args->bake_constants, "With --scene: fold fixed parameter values in as constants");
   cmd->callback([args, &common, exit_code] {
+    if (!args->scene.empty()) {
+      SceneBuildOptions so;
+      so.root = fs::exists(args->manifest) ? fs::absolute(args->manifest).parent_path() : fs::current_path();
+      so.out = args->out;
+      so.bake_constants = args->bake_constants;
+      so.measure_programs = false;  // sphere timing draws time out here (see docs/scenes.md)
+      std::unique_ptr<MesaValidator> mesa;
+      if (!args->no_mesa) so.mesa = (mesa = std::make_unique<MesaValidator>()).get();
+      SceneBuild sb = build_scene(args->scene, so);
+      std::string err;
+      bool wrote = sb.ok() && write_scene(sb, args->out, &err);
+      if (sb.ok() && !wrote) sb.diags.push_back({"", 0, 0, Severity::Error, err, "output"});
+      print_diagnostics(sb.diags, common.format);
+      if (sb.ok()) std::cout << report_table(sb);
+      std::cout << (wrote ? fmt::format("wrote {}/ (figures: {} cached, {} measured)\n", args->out, sb.cache_hits,
+                                        sb.cache_misses)
+                          : std::string("nothing written (errors above)\n"));
+      *exit_code = wrote ? exit_code_for(sb.diags) : 1;
+      return;
+    }
     Manifest m = load_manifest(args->manifest);
     BuildOptions o;
     o.targets = parse_targets(args->targets);

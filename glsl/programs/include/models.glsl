@@ -10,19 +10,39 @@
 // uniforms sk_diffuse_model / sk_specular_model choose at run time (the assignment's
 // uber-shader). Parameters: sk_roughness (Oren-Nayar, Ward, Cook-Torrance), sk_nu, sk_nv
 // (Ashikhmin-Shirley), sk_F0 (Fresnel F0; < 0 means "use M_s" as the notes do).
+// Formulations (docs/scenes.md): SK_OREN_NAYAR_FORM = SK_FORM_EXACT (sk_oren_nayar) |
+// SK_FORM_FAST (sk_oren_nayar_fast) | SK_FORM_QUALITATIVE | SK_FORM_PAPER; SK_WARD_FORM =
+// SK_FORM_EXACT (sk_ward) | SK_FORM_FAST (sk_ward_fast). Baked parameters: -D
+// SK_CONST_ROUGHNESS=0.3 (SK_CONST_F0, SK_CONST_NU, SK_CONST_NV) make the parameter a
+// constant instead of a uniform.
 #ifndef SK_PROGRAM_MODELS_GLSL
 #define SK_PROGRAM_MODELS_GLSL
 
-#define SK_DIFFUSE_LAMBERT 0
-#define SK_DIFFUSE_OREN_NAYAR 1
-#define SK_DIFFUSE_ASHIKHMIN_SHIRLEY 2
-#define SK_DIFFUSE_TOON 3
-#define SK_SPECULAR_NONE 0
-#define SK_SPECULAR_PHONG 1
-#define SK_SPECULAR_BLINN_PHONG 2
-#define SK_SPECULAR_ASHIKHMIN_SHIRLEY 3
-#define SK_SPECULAR_WARD 4
-#define SK_SPECULAR_COOK_TORRANCE 5
+#include "model_ids.glsl"
+#define SK_FORM_EXACT 0
+#define SK_FORM_FAST 1
+#define SK_FORM_QUALITATIVE 2
+#define SK_FORM_PAPER 3
+#ifndef SK_OREN_NAYAR_FORM
+#define SK_OREN_NAYAR_FORM SK_FORM_EXACT
+#endif
+#ifndef SK_WARD_FORM
+#define SK_WARD_FORM SK_FORM_EXACT
+#endif
+#if SK_OREN_NAYAR_FORM == SK_FORM_FAST
+#define sk_program_oren_nayar sk_oren_nayar_fast
+#elif SK_OREN_NAYAR_FORM == SK_FORM_QUALITATIVE
+#define sk_program_oren_nayar sk_oren_nayar_qualitative
+#elif SK_OREN_NAYAR_FORM == SK_FORM_PAPER
+#define sk_program_oren_nayar sk_oren_nayar_paper
+#else
+#define sk_program_oren_nayar sk_oren_nayar
+#endif
+#if SK_WARD_FORM == SK_FORM_FAST
+#define sk_program_ward sk_ward_fast
+#else
+#define sk_program_ward sk_ward
+#endif
 
 // Which modules this program can call: all of them for the uber-program, one each when fixed.
 #if !defined(SK_DIFFUSE) || SK_DIFFUSE == SK_DIFFUSE_LAMBERT
@@ -76,16 +96,32 @@ uniform int sk_specular_model;
 #endif
 
 #if defined(SK_USE_DIFFUSE_OREN_NAYAR) || defined(SK_USE_SPECULAR_WARD) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
+#ifdef SK_CONST_ROUGHNESS
+const float sk_roughness = SK_CONST_ROUGHNESS;
+#else
 uniform float sk_roughness;
 #endif
+#endif
 #if defined(SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
+#ifdef SK_CONST_F0
+const float sk_F0 = SK_CONST_F0;
+#else
 uniform float sk_F0;
+#endif
 // The notes bind F0 to M_s (a colour); the scalar models take its mean.
 float sk_program_F0(vec3 Ms) { return sk_F0 >= 0.0 ? sk_F0 : (Ms.r + Ms.g + Ms.b) / 3.0; }
 #endif
 #if defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY)
+#ifdef SK_CONST_NU
+const float sk_nu = SK_CONST_NU;
+#else
 uniform float sk_nu;
+#endif
+#ifdef SK_CONST_NV
+const float sk_nv = SK_CONST_NV;
+#else
 uniform float sk_nv;
+#endif
 #endif
 
 // Geometric diffuse factor of the selected model (everything but M_d rho_d).
@@ -95,7 +131,7 @@ float sk_program_diffuse(vec3 N, vec3 L, vec3 V, vec3 Ms) {
   if (SK_DIFFUSE_MODEL == SK_DIFFUSE_LAMBERT) d = sk_lambert(N, L);
 #endif
 #ifdef SK_USE_DIFFUSE_OREN_NAYAR
-  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_OREN_NAYAR) d = sk_oren_nayar(N, L, V, sk_roughness);
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_OREN_NAYAR) d = sk_program_oren_nayar(N, L, V, sk_roughness);
 #endif
 #ifdef SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY
   if (SK_DIFFUSE_MODEL == SK_DIFFUSE_ASHIKHMIN_SHIRLEY) d = sk_ashikhmin_shirley_diffuse(N, L, V, sk_program_F0(Ms));
@@ -119,7 +155,7 @@ float sk_program_specular(vec3 N, vec3 L, vec3 V, vec3 Ms, float shininess) {
   if (SK_SPECULAR_MODEL == SK_SPECULAR_ASHIKHMIN_SHIRLEY) s = sk_ashikhmin_shirley_specular(N, L, V, sk_nu, sk_nv, sk_program_F0(Ms));
 #endif
 #ifdef SK_USE_SPECULAR_WARD
-  if (SK_SPECULAR_MODEL == SK_SPECULAR_WARD) s = sk_ward(N, L, V, sk_roughness);
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_WARD) s = sk_program_ward(N, L, V, sk_roughness);
 #endif
 #ifdef SK_USE_SPECULAR_COOK_TORRANCE
   if (SK_SPECULAR_MODEL == SK_SPECULAR_COOK_TORRANCE) s = sk_cook_torrance(N, L, V, sk_roughness, sk_program_F0(Ms));

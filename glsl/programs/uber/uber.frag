@@ -4,14 +4,20 @@
 #include "../include/lighting.glsl"
 
 SK_VARYING vec3 v_normal;
+#ifndef SK_PROGRAM_NO_VIEW
 SK_VARYING vec3 v_view;
+#endif
 SK_VARYING vec3 v_light[SK_NUM_LIGHTS];
 
 void main() {
   // Interpolated unit vectors are not unit (lecture): normalize again. A zero normal (a
   // degenerate triangle) falls back to facing the viewer.
   vec3 N = sk_safe_normalize(v_normal, vec3(0.0, 0.0, 1.0));
+#ifdef SK_PROGRAM_NO_VIEW
+  vec3 V = vec3(0.0, 0.0, 1.0);  // unused by the selected models
+#else
   vec3 V = sk_safe_normalize(v_view, vec3(0.0, 0.0, 1.0));
+#endif
   vec3 color = sk_program_ambient();
   for (int i = 0; i < SK_NUM_LIGHTS; ++i) {
     vec3 L = sk_safe_normalize(v_light[i], N);

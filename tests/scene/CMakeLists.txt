@@ -1,0 +1,1 @@
+shadekit_gtest(scene_tests SOURCES scene_parse_test.cpp scene_build_test.cpp LIBS shadekit_core)
