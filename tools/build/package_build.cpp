@@ -25,6 +25,14 @@ void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
     pb.mesa_note = "Mesa validation off";
     return;
   }
+  mesa_validate_program(pb, mesa, diags);
+}
+
+void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags) {
+  std::vector<StageText> st;
+  for (const auto& v : pb.stages)
+    st.push_back({v.stage, &v.text_plain, &v.map,
+                  v.dependencies.empty() ? pb.program : display_path(v.dependencies.front())});
   MesaOutcome mo = mesa->validate(pb.target, st);
   pb.mesa = mo.status;
   pb.mesa_note = mo.note;

@@ -47,6 +47,10 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts);
 void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
                       std::vector<Diagnostic>* diags);
 
+// The Mesa half of validate_program alone (after glslang passed). Mesa contexts live in
+// this process from then on: GPU work that forks a child must run before it.
+void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags);
+
 // Writes DIR/<target>/<program>.<stage>, .<stage>.map.json, (.spv), (.d). Nothing is
 // written when the build has errors. Returns false with *err on an I/O failure.
 bool write_package(const PackageBuild& b, const std::filesystem::path& out_dir, bool depfile,

@@ -74,7 +74,6 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       so.root = fs::exists(args->manifest) ? fs::absolute(args->manifest).parent_path() : fs::current_path();
       so.out = args->out;
       so.bake_constants = args->bake_constants;
-      so.measure_programs = false;  // sphere timing draws time out here (see docs/scenes.md)
       std::unique_ptr<MesaValidator> mesa;
       if (!args->no_mesa) so.mesa = (mesa = std::make_unique<MesaValidator>()).get();
       SceneBuild sb = build_scene(args->scene, so);

@@ -191,7 +191,9 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
       sp.build.target = t;
       if (!make_stages(o, b.scene, t, pp.defines, b.scene.per_vertex, &sp.build, &b.diags)) return b;
       bool spirv = !t.es && t.version >= 330;
-      validate_program(sp.build, spirv, o.mesa, &b.diags);
+      // glslang now; Mesa after the timing draws (a child forked after this process made
+      // a Mesa context hangs).
+      validate_program(sp.build, spirv, nullptr, &b.diags);
       sp.uniforms = reflect_uniforms(t, sp.build.stages);
       sp.fig = static_figures(sp.build, sp.uniforms.size());
       ProgramBuild ub;
@@ -209,6 +211,9 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
   }
   if (!b.ok()) return b;
   if (o.measure_programs) measure_programs(b, cache, ubers, uber_u);
+  if (o.mesa)
+    for (auto& p : b.programs)
+      if (p.build.glslang == Check::Pass) mesa_validate_program(p.build, o.mesa, &b.diags);
   b.cache_json = cache.to_json();
   return b;
 }
