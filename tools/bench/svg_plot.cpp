@@ -55,20 +55,6 @@ double place(double v, const Axis& a, bool* clamped) {
 
 }  // namespace
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
 std::string svg_scatter(const std::vector<PlotPoint>& pts, const PlotSpec& sp) {
   std::vector<double> xs, ys;
   for (const auto& p : pts) {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "common/xml_escape.h"
+
 namespace sk {
 
 struct PlotPoint {
@@ -22,7 +24,5 @@ struct PlotSpec {
 // positive value) and their label gets " (<= floor)". Non-finite values go to the top/right edge.
 std::string svg_scatter(const std::vector<PlotPoint>& points, const PlotSpec& spec);
 
-// Escapes &, <, >, " for XML text and attributes.
-std::string xml_escape(const std::string& s);
 
 }  // namespace sk

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/xml_escape.h"
+
 namespace sk::cli {
 
 namespace {
@@ -12,19 +14,6 @@ const char* verdict_name(TestOutcome::Verdict v) {
   return v == TestOutcome::Pass ? "PASS" : v == TestOutcome::Fail ? "FAIL" : "SKIP";
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 }  // namespace
 

@@ -1,0 +1,22 @@
+// Escaping text for XML attributes and elements (JUnit reports, SVG plots).
+#pragma once
+#include <string>
+
+namespace sk {
+
+inline std::string xml_escape(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+}  // namespace sk
