@@ -1,6 +1,8 @@
 // shadekit build: the main job (see build/package_build.h).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -80,12 +82,24 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       std::string err;
       bool wrote = sb.ok() && write_scene(sb, args->out, &err);
       if (sb.ok() && !wrote) sb.diags.push_back({"", 0, 0, Severity::Error, err, "output"});
-      print_diagnostics(sb.diags, common.format);
-      if (sb.ok()) std::cout << report_table(sb);
-      std::cout << (wrote ? fmt::format("wrote {}/ (figures: {} cached, {} measured)\n", args->out, sb.cache_hits,
-                                        sb.cache_misses)
-                          : std::string("nothing written (errors above)\n"));
-      *exit_code = wrote ? exit_code_for(sb.diags) : 1;
+      if (common.format == Format::Json) {
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(format_json(sb.diags));
+        j["written"] = wrote;
+        j["figures_cached"] = sb.cache_hits;
+        j["figures_measured"] = sb.cache_misses;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        print_diagnostics(sb.diags, common.format);
+        if (sb.ok()) std::cout << report_table(sb);
+        std::cout << (wrote ? fmt::format("wrote {}/ (figures: {} cached, {} measured)\n", args->out, sb.cache_hits,
+                                          sb.cache_misses)
+                            : std::string("nothing written (errors above)\n"));
+      }
+      // A broken scene file (syntax, unknown model, range, budget) is an input error: 2.
+      bool input_error = std::any_of(sb.diags.begin(), sb.diags.end(), [](const Diagnostic& d) {
+        return d.severity == Severity::Error && d.origin == "scene";
+      });
+      *exit_code = input_error ? 2 : wrote ? exit_code_for(sb.diags) : 1;
       return;
     }
     Manifest m = load_manifest(args->manifest);
