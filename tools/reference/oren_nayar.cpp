@@ -1,5 +1,7 @@
 #include "reference/oren_nayar.h"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 
@@ -65,34 +67,38 @@ double full_model(const Geometry& g, double gamma, double r) {
   return std::max(0.0, value);
 }
 
-}  // namespace
-
-double oren_nayar(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in, double roughness) {
+// The angles of a lit point, or nothing when the light is below the horizon (the spec's
+// "clamp as in Lambert": the term is 0 there).
+std::optional<Geometry> lit_geometry(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in) {
   const dvec3 N = normalize_or_zero(N_in), L = normalize_or_zero(L_in),
               V = normalize_or_zero(V_in);
   const double cos_i = glm::dot(N, L);
-  if (!(cos_i > 0.0)) return 0.0;  // light below the horizon
-  const Geometry g = geometry(N, L, V, cos_i);
+  if (!(cos_i > 0.0)) return std::nullopt;
+  return geometry(N, L, V, cos_i);
+}
+
+}  // namespace
+
+double oren_nayar(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in, double roughness) {
+  const std::optional<Geometry> lit = lit_geometry(N_in, L_in, V_in);
+  if (!lit) return 0.0;  // light below the horizon
+  const Geometry& g = *lit;
   return full_model(g, g.gamma_notes, roughness);
 }
 
 double oren_nayar_paper(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in,
                         double roughness) {
-  const dvec3 N = normalize_or_zero(N_in), L = normalize_or_zero(L_in),
-              V = normalize_or_zero(V_in);
-  const double cos_i = glm::dot(N, L);
-  if (!(cos_i > 0.0)) return 0.0;  // light below the horizon
-  const Geometry g = geometry(N, L, V, cos_i);
+  const std::optional<Geometry> lit = lit_geometry(N_in, L_in, V_in);
+  if (!lit) return 0.0;  // light below the horizon
+  const Geometry& g = *lit;
   return full_model(g, g.cos_dphi, roughness);
 }
 
 double oren_nayar_qualitative(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in,
                               double roughness) {
-  const dvec3 N = normalize_or_zero(N_in), L = normalize_or_zero(L_in),
-              V = normalize_or_zero(V_in);
-  const double cos_i = glm::dot(N, L);
-  if (!(cos_i > 0.0)) return 0.0;  // light below the horizon
-  const Geometry g = geometry(N, L, V, cos_i);
+  const std::optional<Geometry> lit = lit_geometry(N_in, L_in, V_in);
+  if (!lit) return 0.0;  // light below the horizon
+  const Geometry& g = *lit;
   const double r2 = roughness * roughness;
   const double a = 1.0 - 0.5 * r2 / (r2 + 0.33);
   const double b = 0.45 * r2 / (r2 + 0.09);
