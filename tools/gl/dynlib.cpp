@@ -33,4 +33,21 @@ void* find_symbol(void* handle, const char* name) {
   return handle ? dlsym(handle, name) : nullptr;
 }
 
+bool load_symbols(std::initializer_list<const char*> libraries, const char* label,
+                  std::initializer_list<SymbolSlot> symbols, std::string* error) {
+  void* lib = open_library(libraries, error);
+  if (!lib) return false;
+  std::string missing;
+  for (const SymbolSlot& s : symbols) {
+    void* symbol = find_symbol(lib, s.name());
+    s.store(symbol);
+    if (symbol) continue;
+    if (!missing.empty()) missing += ", ";
+    missing += s.name();
+  }
+  if (missing.empty()) return true;
+  if (error) *error = std::string(label) + " lacks " + missing;
+  return false;
+}
+
 }  // namespace sk::gl::detail

@@ -12,27 +12,23 @@ namespace sk::gl::detail {
 const EglApi* egl_api(std::string* error) {
   static std::string load_error;
   static const EglApi* api = []() -> const EglApi* {
-    void* lib = open_library({"libEGL.so.1", "libEGL.so"}, &load_error);
-    if (!lib) return nullptr;
     static EglApi a;
-    std::string missing;
-    bind_symbol(lib, "eglGetProcAddress", a.GetProcAddress, &missing);
-    bind_symbol(lib, "eglGetError", a.GetError, &missing);
-    bind_symbol(lib, "eglQueryString", a.QueryString, &missing);
-    bind_symbol(lib, "eglInitialize", a.Initialize, &missing);
-    bind_symbol(lib, "eglTerminate", a.Terminate, &missing);
-    bind_symbol(lib, "eglBindAPI", a.BindAPI, &missing);
-    bind_symbol(lib, "eglChooseConfig", a.ChooseConfig, &missing);
-    bind_symbol(lib, "eglCreateContext", a.CreateContext, &missing);
-    bind_symbol(lib, "eglDestroyContext", a.DestroyContext, &missing);
-    bind_symbol(lib, "eglMakeCurrent", a.MakeCurrent, &missing);
-    bind_symbol(lib, "eglGetCurrentContext", a.GetCurrentContext, &missing);
-    bind_symbol(lib, "eglCreatePbufferSurface", a.CreatePbufferSurface, &missing);
-    bind_symbol(lib, "eglDestroySurface", a.DestroySurface, &missing);
-    if (!missing.empty()) {
-      load_error = "libEGL lacks " + missing;
+    if (!load_symbols({"libEGL.so.1", "libEGL.so"}, "libEGL",
+                      {{"eglGetProcAddress", a.GetProcAddress},
+                       {"eglGetError", a.GetError},
+                       {"eglQueryString", a.QueryString},
+                       {"eglInitialize", a.Initialize},
+                       {"eglTerminate", a.Terminate},
+                       {"eglBindAPI", a.BindAPI},
+                       {"eglChooseConfig", a.ChooseConfig},
+                       {"eglCreateContext", a.CreateContext},
+                       {"eglDestroyContext", a.DestroyContext},
+                       {"eglMakeCurrent", a.MakeCurrent},
+                       {"eglGetCurrentContext", a.GetCurrentContext},
+                       {"eglCreatePbufferSurface", a.CreatePbufferSurface},
+                       {"eglDestroySurface", a.DestroySurface}},
+                      &load_error))
       return nullptr;
-    }
     a.GetPlatformDisplayEXT = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         a.GetProcAddress("eglGetPlatformDisplayEXT"));
     a.QueryDevicesEXT =

@@ -25,19 +25,15 @@ struct OSMesaApi {
 const OSMesaApi* osmesa_api(std::string* error) {
   static std::string load_error;
   static const OSMesaApi* api = [] () -> const OSMesaApi* {
-    void* lib = open_library({"libOSMesa.so.8", "libOSMesa.so"}, &load_error);
-    if (!lib) return nullptr;
     static OSMesaApi a;
-    std::string missing;
-    bind_symbol(lib, "OSMesaCreateContextAttribs", a.CreateContextAttribs, &missing);
-    bind_symbol(lib, "OSMesaDestroyContext", a.DestroyContext, &missing);
-    bind_symbol(lib, "OSMesaMakeCurrent", a.MakeCurrent, &missing);
-    bind_symbol(lib, "OSMesaGetCurrentContext", a.GetCurrentContext, &missing);
-    bind_symbol(lib, "OSMesaGetProcAddress", a.GetProcAddress, &missing);
-    if (!missing.empty()) {
-      load_error = "libOSMesa lacks " + missing;
+    if (!load_symbols({"libOSMesa.so.8", "libOSMesa.so"}, "libOSMesa",
+                      {{"OSMesaCreateContextAttribs", a.CreateContextAttribs},
+                       {"OSMesaDestroyContext", a.DestroyContext},
+                       {"OSMesaMakeCurrent", a.MakeCurrent},
+                       {"OSMesaGetCurrentContext", a.GetCurrentContext},
+                       {"OSMesaGetProcAddress", a.GetProcAddress}},
+                      &load_error))
       return nullptr;
-    }
     return &a;
   }();
   if (!api) *error = load_error;
