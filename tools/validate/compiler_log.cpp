@@ -1,5 +1,6 @@
 #include "validate/compiler_log.h"
 
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -25,56 +26,68 @@ std::string trim(std::string s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
+// What one log line says; std::nullopt when it says nothing worth keeping.
+using LineParser = std::optional<Diagnostic> (*)(const std::string& line, const LineMap* map,
+                                                 const std::string& fallback);
+
+std::vector<Diagnostic> parse_lines(const std::string& log, const LineMap* map,
+                                    const std::string& fallback, LineParser parse) {
+  std::vector<Diagnostic> out;
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line))
+    if (std::optional<Diagnostic> d = parse(line, map, fallback)) out.push_back(std::move(*d));
+  return out;
+}
+
+std::optional<Diagnostic> glslang_line(const std::string& line, const LineMap* map,
+                                       const std::string& fallback) {
+  static const std::regex located_re(R"(^(ERROR|WARNING|NOTE|UNIMPLEMENTED|INTERNAL ERROR): (\d+):(\d+)(?::(\d+))?: ?(.*)$)");
+  static const std::regex plain_re(R"(^(ERROR|WARNING|INTERNAL ERROR): ?(.*)$)");
+  std::smatch m;
+  if (std::regex_match(line, m, located_re)) {
+    Severity sev = m[1] == "WARNING" ? Severity::Warning
+                   : m[1] == "NOTE"  ? Severity::Note
+                                     : Severity::Error;
+    int col = m[4].matched ? std::stoi(m[4]) : 0;
+    return located(map, std::stoi(m[3]), col, sev, trim(m[5]), "glslang", fallback);
+  }
+  if (!std::regex_match(line, m, plain_re)) return std::nullopt;
+  std::string msg = trim(m[2]);
+  // Summary lines repeat what the located lines said.
+  if (msg.find("compilation errors.") != std::string::npos) return std::nullopt;
+  if (msg.find("No code generated") != std::string::npos) return std::nullopt;
+  if (msg.empty()) return std::nullopt;
+  return Diagnostic{fallback, 0, 0, m[1] == "WARNING" ? Severity::Warning : Severity::Error, msg,
+                    "glslang"};
+}
+
+std::optional<Diagnostic> mesa_line(const std::string& line, const LineMap* map,
+                                    const std::string& fallback) {
+  static const std::regex located_re(R"(^(\d+):(\d+)\((\d+)\): (error|warning|preprocessor error|preprocessor warning): ?(.*)$)");
+  static const std::regex plain_re(R"(^(error|warning): ?(.*)$)");
+  std::smatch m;
+  if (std::regex_match(line, m, located_re)) {
+    Severity sev = m[4].str().find("warning") != std::string::npos ? Severity::Warning : Severity::Error;
+    return located(map, std::stoi(m[2]), std::stoi(m[3]), sev, trim(m[5]), "mesa", fallback);
+  }
+  if (std::regex_match(line, m, plain_re))
+    return Diagnostic{fallback, 0, 0, m[1] == "warning" ? Severity::Warning : Severity::Error,
+                      trim(m[2]), "mesa"};
+  if (trim(line).empty()) return std::nullopt;
+  return Diagnostic{fallback, 0, 0, Severity::Note, trim(line), "mesa"};  // status decides
+}
+
 }  // namespace
 
 std::vector<Diagnostic> parse_glslang_log(const std::string& log, const LineMap* map,
                                           const std::string& fallback) {
-  static const std::regex located_re(R"(^(ERROR|WARNING|NOTE|UNIMPLEMENTED|INTERNAL ERROR): (\d+):(\d+)(?::(\d+))?: ?(.*)$)");
-  static const std::regex plain_re(R"(^(ERROR|WARNING|INTERNAL ERROR): ?(.*)$)");
-  std::vector<Diagnostic> out;
-  std::istringstream in(log);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, located_re)) {
-      Severity sev = m[1] == "WARNING" ? Severity::Warning
-                     : m[1] == "NOTE"  ? Severity::Note
-                                       : Severity::Error;
-      int col = m[4].matched ? std::stoi(m[4]) : 0;
-      out.push_back(located(map, std::stoi(m[3]), col, sev, trim(m[5]), "glslang", fallback));
-    } else if (std::regex_match(line, m, plain_re)) {
-      std::string msg = trim(m[2]);
-      // Summary lines repeat what the located lines said.
-      if (msg.find("compilation errors.") != std::string::npos) continue;
-      if (msg.find("No code generated") != std::string::npos) continue;
-      if (msg.empty()) continue;
-      out.push_back({fallback, 0, 0, m[1] == "WARNING" ? Severity::Warning : Severity::Error, msg,
-                     "glslang"});
-    }
-  }
-  return out;
+  return parse_lines(log, map, fallback, &glslang_line);
 }
 
 std::vector<Diagnostic> parse_mesa_log(const std::string& log, const LineMap* map,
                                        const std::string& fallback) {
-  static const std::regex located_re(R"(^(\d+):(\d+)\((\d+)\): (error|warning|preprocessor error|preprocessor warning): ?(.*)$)");
-  static const std::regex plain_re(R"(^(error|warning): ?(.*)$)");
-  std::vector<Diagnostic> out;
-  std::istringstream in(log);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, located_re)) {
-      Severity sev = m[4].str().find("warning") != std::string::npos ? Severity::Warning : Severity::Error;
-      out.push_back(located(map, std::stoi(m[2]), std::stoi(m[3]), sev, trim(m[5]), "mesa", fallback));
-    } else if (std::regex_match(line, m, plain_re)) {
-      out.push_back({fallback, 0, 0, m[1] == "warning" ? Severity::Warning : Severity::Error,
-                     trim(m[2]), "mesa"});
-    } else if (!trim(line).empty()) {
-      out.push_back({fallback, 0, 0, Severity::Note, trim(line), "mesa"});  // status decides
-    }
-  }
-  return out;
+  return parse_lines(log, map, fallback, &mesa_line);
 }
 
 }  // namespace sk
