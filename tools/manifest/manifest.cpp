@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "common/source_file.h"
+#include "common/toml_keys.h"
 
 namespace sk {
 namespace fs = std::filesystem;
@@ -37,16 +38,7 @@ class Loader {
   [[noreturn]] void fail(const toml::node& n, std::string msg) { fail(n.source(), std::move(msg)); }
 
   void only_keys(const toml::table& t, std::initializer_list<const char*> keys, const char* where) {
-    for (auto&& [k, v] : t) {
-      bool known = false;
-      for (const char* key : keys) known = known || k.str() == key;
-      if (!known) {
-        std::string list;
-        for (const char* key : keys) list += std::string(list.empty() ? "" : ", ") + key;
-        fail(k.source().begin.line ? k.source() : v.source(),
-             fmt::format("unknown key '{}' in {} (known: {})", k.str(), where, list));
-      }
-    }
+    if (auto unknown = find_unknown_key(t, keys, where)) fail(unknown->at, std::move(unknown->message));
   }
 
   std::string string_at(const toml::table& t, const char* key, const char* where, bool required) {

@@ -9,6 +9,7 @@
 
 #include "common/diagnostic.h"
 #include "common/source_file.h"
+#include "common/toml_keys.h"
 
 namespace sk {
 
@@ -31,16 +32,7 @@ class ConfigReader {
   }
 
   void only_keys(const toml::table& t, std::initializer_list<const char*> keys, const char* in) const {
-    for (auto&& [k, v] : t) {
-      bool known = false;
-      for (const char* key : keys) known = known || k.str() == key;
-      if (!known) {
-        std::string list;
-        for (const char* key : keys) list += std::string(list.empty() ? "" : ", ") + key;
-        fail(k.source().begin.line ? k.source() : v.source(),
-             fmt::format("unknown key '{}' in {} (known: {})", k.str(), in, list));
-      }
-    }
+    if (auto unknown = find_unknown_key(t, keys, in)) fail(unknown->at, std::move(unknown->message));
   }
 
   double number(const toml::node& n, const std::string& key) const {
