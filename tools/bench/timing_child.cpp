@@ -1,17 +1,14 @@
 #include "bench/timing_child.h"
 
 #include <fmt/format.h>
-#include <signal.h>
 #include <sys/mman.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <memory>
-#include <thread>
 
+#include "common/watched_child.h"
 #include "gl/framebuffer.h"
 #include "gl/program.h"
 #include "gl/quad.h"
@@ -289,34 +286,12 @@ TimingRun run_timed_draws(std::vector<TimedDraw>& draws, const TimingOptions& o)
       for (std::size_t i = next; i < draws.size(); ++i) take(draws[i], slots[i]);
       break;
     }
-    std::fflush(nullptr);
-    pid_t pid = fork();
-    if (pid < 0) {
+    WatchedChild child = run_watched_child([&] { return run_here(draws, next, o, h, slots); }, &h->started,
+                                           o.timeout_seconds);
+    if (!child.forked) {
       r.context_ok = false;
       r.context_error = "fork failed";
       break;
-    }
-    if (pid == 0) _exit(run_here(draws, next, o, h, slots));
-    int watched = -2, status = 0;
-    auto since = std::chrono::steady_clock::now();
-    bool exited = false, killed = false;
-    while (!exited) {
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        exited = true;
-        break;
-      }
-      int cur = h->started;
-      if (cur != watched) {
-        watched = cur;
-        since = std::chrono::steady_clock::now();
-      }
-      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count() > o.timeout_seconds) {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        killed = true;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     if (h->context_failed) {
       r.context_ok = false;
@@ -327,8 +302,9 @@ TimingRun run_timed_draws(std::vector<TimedDraw>& draws, const TimingOptions& o)
     for (std::size_t i = next; static_cast<int>(i) <= done; ++i) take(draws[i], slots[i]);
     if (done + 1 < static_cast<int>(draws.size())) {
       std::size_t bad = static_cast<std::size_t>(done + 1);
-      draws[bad].error = killed ? fmt::format("{}: no result after {:.0f} s; killed", draws[bad].name, o.timeout_seconds)
-                                : fmt::format("{}: the GPU process died", draws[bad].name);
+      draws[bad].error = child.killed
+                             ? fmt::format("{}: no result after {:.0f} s; killed", draws[bad].name, o.timeout_seconds)
+                             : fmt::format("{}: the GPU process died", draws[bad].name);
       next = bad + 1;
     } else {
       next = draws.size();

@@ -1,16 +1,13 @@
 #include "run/gpu_batch.h"
 
 #include <fmt/format.h>
-#include <signal.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
-#include <thread>
 
+#include "common/watched_child.h"
 #include "gl/framebuffer.h"
 #include "gl/program.h"
 #include "gl/quad.h"
@@ -147,6 +144,12 @@ int run_jobs_here(std::vector<GpuJob>& jobs, std::size_t first, const GpuOptions
   return 0;
 }
 
+// A job's status from its slot (the output is read separately).
+void take(GpuJob& job, const JobSlot& slot) {
+  job.ok = slot.ok != 0;
+  if (!job.ok) job.error = slot.error;
+}
+
 }  // namespace
 
 GpuRunResult run_gpu_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
@@ -166,58 +169,38 @@ GpuRunResult run_gpu_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
       next = jobs.size();
       break;
     }
-    std::fflush(nullptr);
-    pid_t pid = fork();
-    if (pid < 0) {
+    // Watchdog: each job gets timeout_seconds from the moment it starts.
+    WatchedChild child = run_watched_child([&] { return run_jobs_here(jobs, next, o, s); },
+                                           &s.header->started, o.timeout_seconds);
+    if (!child.forked) {
       r.context_ok = false;
       r.context_error = "fork failed";
       return r;
     }
-    if (pid == 0) _exit(run_jobs_here(jobs, next, o, s));
-    // Watchdog: each job gets timeout_seconds from the moment it starts.
-    int watched = -2;
-    auto since = std::chrono::steady_clock::now();
-    int status = 0;
-    bool exited = false;
-    while (!exited) {
-      pid_t w = waitpid(pid, &status, WNOHANG);
-      if (w == pid) { exited = true; break; }
-      int cur = s.header->started;
-      if (cur != watched) { watched = cur; since = std::chrono::steady_clock::now(); }
-      double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-      if (elapsed > o.timeout_seconds) {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        std::size_t hung = static_cast<std::size_t>(std::max(cur, static_cast<int>(next)));
-        jobs[hung].timed_out = true;
-        jobs[hung].error = fmt::format("{}: no result after {:.0f} s (a shader that never "
-                                       "terminates?); the job was killed",
-                                       jobs[hung].name, o.timeout_seconds);
-        for (std::size_t i = next; i < hung; ++i) {
-          jobs[i].ok = s.slots[i].ok != 0;
-          if (!jobs[i].ok) jobs[i].error = s.slots[i].error;
-        }
-        next = hung + 1;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (child.killed) {
+      std::size_t hung = static_cast<std::size_t>(std::max(child.started, static_cast<int>(next)));
+      jobs[hung].timed_out = true;
+      jobs[hung].error = fmt::format("{}: no result after {:.0f} s (a shader that never "
+                                     "terminates?); the job was killed",
+                                     jobs[hung].name, o.timeout_seconds);
+      for (std::size_t i = next; i < hung; ++i) take(jobs[i], s.slots[i]);
+      next = hung + 1;
+      continue;
     }
-    if (!exited) continue;
     if (s.header->context_failed) {
       r.context_ok = false;
       r.context_error = s.header->context_error;
       return r;
     }
     int done_to = s.header->finished;
-    for (std::size_t i = next; i < jobs.size() && static_cast<int>(i) <= done_to; ++i) {
-      jobs[i].ok = s.slots[i].ok != 0;
-      if (!jobs[i].ok) jobs[i].error = s.slots[i].error;
-    }
+    for (std::size_t i = next; i < jobs.size() && static_cast<int>(i) <= done_to; ++i)
+      take(jobs[i], s.slots[i]);
     if (done_to + 1 < static_cast<int>(jobs.size())) {
       // The child died inside a job (a driver crash): report it, go on after it.
       std::size_t bad = static_cast<std::size_t>(done_to + 1);
+      const int st = child.status;
       jobs[bad].error = fmt::format("{}: the GPU process died ({})", jobs[bad].name,
-                                    WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit");
+                                    WIFSIGNALED(st) ? strsignal(WTERMSIG(st)) : "exit");
       next = bad + 1;
     } else {
       next = jobs.size();
@@ -229,10 +212,7 @@ GpuRunResult run_gpu_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
     return r;
   }
   if (!o.isolate)
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      jobs[i].ok = s.slots[i].ok != 0;
-      if (!jobs[i].ok) jobs[i].error = s.slots[i].error;
-    }
+    for (std::size_t i = 0; i < jobs.size(); ++i) take(jobs[i], s.slots[i]);
   r.renderer = s.header->renderer;
   for (std::size_t i = 0; i < jobs.size(); ++i)
     if (jobs[i].ok)
