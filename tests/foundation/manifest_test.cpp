@@ -9,8 +9,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using Lines = std::vector<std::string>;
+
 // Lines 1-11 of a valid manifest; tests replace single lines.
-std::vector<std::string> base_lines() {
+Lines base_lines() {
   return {"[package]",                 // 1
           "name = \"p\"",              // 2
           "version = \"1\"",           // 3
@@ -103,73 +105,68 @@ TEST_F(foundationManifest, BrokenSyntax) {
   EXPECT_GT(dh.column, 0);
 }
 
-TEST_F(foundationManifest, UnknownKeys) {
-  auto top = base_lines();
-  top.insert(top.begin(), "colour = 1");
-  expect_at(top, 1, 1, "unknown key 'colour' in the manifest");
-  auto pkg = base_lines();
-  pkg[2] = "  versoin = \"1\"";
-  pkg.insert(pkg.begin() + 3, "version = \"1\"");
-  expect_at(pkg, 3, 3, "unknown key 'versoin' in [package]");
-  auto build = base_lines();
-  build[6] = "spirvv = true";
-  expect_at(build, 7, 1, "unknown key 'spirvv' in [build]");
-  auto prog = base_lines();
-  prog.push_back("   frag = \"x\"");
-  expect_at(prog, 12, 4, "unknown key 'frag' in [[program]]");
-}
+// One broken manifest: base_lines() with an edit, and the error it must give.
+struct ErrorCase {
+  const char* name;                            // the test's name
+  void (*edit)(Lines& l);                      // on base_lines(), 0-based
+  int line, col;
+  const char* message;                         // a part of the error's message
+};
+void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.name; }
 
-TEST_F(foundationManifest, WrongTypes) {
-  auto a = base_lines();
-  a[5] = "targets = \"120\"";
-  expect_at(a, 6, 11, "'targets' in [build] must be an array of strings");
-  auto b = base_lines();
-  b[1] = "name = 5";
-  expect_at(b, 2, 8, "'name' in [package] must be a string");
-  auto c = base_lines();
-  c[6] = "spirv = \"yes\"";
-  expect_at(c, 7, 9, "'spirv' must be true or false");
-  auto d = base_lines();
-  d[8] = "name = true";
-  expect_at(d, 9, 8, "'name' in [[program]] must be a string");
-}
+const ErrorCase kErrorCases[] = {
+    {"UnknownKeyTop", [](Lines& l) { l.insert(l.begin(), "colour = 1"); },
+     1, 1, "unknown key 'colour' in the manifest"},
+    {"UnknownKeyPackage",
+     [](Lines& l) {
+       l[2] = "  versoin = \"1\"";
+       l.insert(l.begin() + 3, "version = \"1\"");
+     },
+     3, 3, "unknown key 'versoin' in [package]"},
+    {"UnknownKeyBuild", [](Lines& l) { l[6] = "spirvv = true"; },
+     7, 1, "unknown key 'spirvv' in [build]"},
+    {"UnknownKeyProgram", [](Lines& l) { l.push_back("   frag = \"x\""); },
+     12, 4, "unknown key 'frag' in [[program]]"},
+    {"WrongTypeTargets", [](Lines& l) { l[5] = "targets = \"120\""; },
+     6, 11, "'targets' in [build] must be an array of strings"},
+    {"WrongTypePackageName", [](Lines& l) { l[1] = "name = 5"; },
+     2, 8, "'name' in [package] must be a string"},
+    {"WrongTypeSpirv", [](Lines& l) { l[6] = "spirv = \"yes\""; },
+     7, 9, "'spirv' must be true or false"},
+    {"WrongTypeProgramName", [](Lines& l) { l[8] = "name = true"; },
+     9, 8, "'name' in [[program]] must be a string"},
+    {"MissingPackage", [](Lines& l) { l.erase(l.begin(), l.begin() + 3); },
+     1, 1, "the manifest needs a [package] table"},
+    {"MissingFragmentFile", [](Lines& l) { l[10] = "fragment = \"nope.frag\""; },
+     11, 12, "fragment source 'nope.frag' does not exist"},
+    {"MissingVertexFile", [](Lines& l) { l[9] = "vertex =   \"sub/none.vert\""; },
+     10, 12, "vertex source 'sub/none.vert' does not exist"},
+    {"MissingIncludeDir", [](Lines& l) { l[4] = "include_dirs = [\"inc\", \"nodir\"]"; },
+     5, 24, "include dir 'nodir' does not exist"},
+    {"UnknownBuildTarget", [](Lines& l) { l[5] = "targets = [\"120\", \"999\"]"; },
+     6, 19, "unknown target '999'"},
+    {"UnknownProgramTarget", [](Lines& l) { l.push_back("targets = [\"450es\"]"); },
+     12, 12, "unknown target '450es'"},
+    {"DuplicateProgramName",
+     [](Lines& l) {
+       for (const char* x : {"[[program]]", "name = \"a\"", "vertex = \"a.vert\"", "fragment = \"a.frag\""})
+         l.push_back(x);
+     },
+     13, 8, "program 'a' is listed twice"},
+};
 
-TEST_F(foundationManifest, MissingPackage) {
+class foundationManifestError : public foundationManifest,
+                                public ::testing::WithParamInterface<ErrorCase> {};
+
+TEST_P(foundationManifestError, NamesLineAndColumn) {
+  const ErrorCase& c = GetParam();
   auto l = base_lines();
-  l.erase(l.begin(), l.begin() + 3);
-  expect_at(l, 1, 1, "the manifest needs a [package] table");
+  c.edit(l);
+  expect_at(l, c.line, c.col, c.message);
 }
 
-TEST_F(foundationManifest, MissingProgramFile) {
-  auto l = base_lines();
-  l[10] = "fragment = \"nope.frag\"";
-  expect_at(l, 11, 12, "fragment source 'nope.frag' does not exist");
-  auto v = base_lines();
-  v[9] = "vertex =   \"sub/none.vert\"";
-  expect_at(v, 10, 12, "vertex source 'sub/none.vert' does not exist");
-}
-
-TEST_F(foundationManifest, MissingIncludeDir) {
-  auto l = base_lines();
-  l[4] = "include_dirs = [\"inc\", \"nodir\"]";
-  expect_at(l, 5, 24, "include dir 'nodir' does not exist");
-}
-
-TEST_F(foundationManifest, UnknownTarget) {
-  auto l = base_lines();
-  l[5] = "targets = [\"120\", \"999\"]";
-  expect_at(l, 6, 19, "unknown target '999'");
-  auto p = base_lines();
-  p.push_back("targets = [\"450es\"]");
-  expect_at(p, 12, 12, "unknown target '450es'");
-}
-
-TEST_F(foundationManifest, DuplicateProgramName) {
-  auto l = base_lines();
-  for (const char* x : {"[[program]]", "name = \"a\"", "vertex = \"a.vert\"", "fragment = \"a.frag\""})
-    l.push_back(x);
-  expect_at(l, 13, 8, "program 'a' is listed twice");
-}
+INSTANTIATE_TEST_SUITE_P(Cases, foundationManifestError, ::testing::ValuesIn(kErrorCases),
+                         [](const ::testing::TestParamInfo<ErrorCase>& i) { return std::string(i.param.name); });
 
 TEST_F(foundationManifest, MissingManifestFile) {
   try {
