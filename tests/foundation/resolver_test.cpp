@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "common/source_file.h"
 #include "resolve/resolver.h"
@@ -39,6 +40,21 @@ const sk::Diagnostic* first_error(const sk::ResolveResult& r) {
   for (const auto& d : r.diags)
     if (d.severity == sk::Severity::Error) return &d;
   return nullptr;
+}
+
+// Writes `entry` (with `text`) and resolves it: the first error (std::nullopt when none).
+std::optional<sk::Diagnostic> error_of(const TempDir& t, const std::string& entry, const std::string& text) {
+  auto r = resolve(t.write(entry, text));
+  const auto* d = first_error(r);
+  if (!d) return std::nullopt;
+  return *d;
+}
+
+// Writes `module` (with `text`) and an `entry` that includes it; the entry's first error.
+std::optional<sk::Diagnostic> error_in_module(const TempDir& t, const std::string& module,
+                                              const std::string& text, const std::string& entry) {
+  t.write(module, text);
+  return error_of(t, entry, "#include \"" + module + "\"\n");
 }
 
 TEST(foundationResolver, DiamondPastesEachFileOnce) {
@@ -242,11 +258,9 @@ TEST(foundationResolver, DefineSelectsModule) {
 
 TEST(foundationResolver, UnclosedQuoteReportsLineAndColumn) {
   TempDir t;
-  fs::path a = t.write("a.frag", "void f();\n#include \"b.glsl\n");
-  auto r = resolve(a);
-  const auto* d = first_error(r);
-  ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->file, disp(a));
+  auto d = error_of(t, "a.frag", "void f();\n#include \"b.glsl\n");
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->file, disp(t / "a.frag"));
   EXPECT_EQ(d->line, 2);
   EXPECT_EQ(d->column, 17);  // where the closing quote is missing: the end of the line
   EXPECT_EQ(d->message, "missing closing '\"' in #include");
@@ -254,18 +268,14 @@ TEST(foundationResolver, UnclosedQuoteReportsLineAndColumn) {
 
 TEST(foundationResolver, UnbalancedConditionals) {
   TempDir t;
-  fs::path a = t.write("a.frag", "\n#ifdef X\nfloat a;\n");
-  auto r = resolve(a);
-  const auto* d = first_error(r);
-  ASSERT_NE(d, nullptr);
+  auto d = error_of(t, "a.frag", "\n#ifdef X\nfloat a;\n");
+  ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->line, 2);
   EXPECT_EQ(d->message, "#if without a matching #endif");
-  EXPECT_EQ(d->file, disp(a));
+  EXPECT_EQ(d->file, disp(t / "a.frag"));
 
-  fs::path b = t.write("b.frag", "float b;\n\n  #endif\n");
-  auto rb = resolve(b);
-  const auto* db = first_error(rb);
-  ASSERT_NE(db, nullptr);
+  auto db = error_of(t, "b.frag", "float b;\n\n  #endif\n");
+  ASSERT_TRUE(db.has_value());
   EXPECT_EQ(db->line, 3);
   EXPECT_EQ(db->column, 3);
   EXPECT_EQ(db->message, "#endif without a matching #if");
@@ -279,22 +289,16 @@ TEST(foundationResolver, UnbalancedConditionals) {
   EXPECT_EQ(got[1], std::make_pair(5, std::string("#else without a matching #if")));
 
   // An #if left open in an included file is reported in that file.
-  t.write("open.glsl", "#if 1\n");
-  fs::path e = t.write("e.frag", "#include \"open.glsl\"\n");
-  auto re = resolve(e);
-  const auto* de = first_error(re);
-  ASSERT_NE(de, nullptr);
+  auto de = error_in_module(t, "open.glsl", "#if 1\n", "e.frag");
+  ASSERT_TRUE(de.has_value());
   EXPECT_EQ(de->file, disp(t / "open.glsl"));
   EXPECT_EQ(de->line, 1);
 }
 
 TEST(foundationResolver, VersionInModuleIsAnError) {
   TempDir t;
-  t.write("m.glsl", "// module\n#version 450\nfloat m;\n");
-  fs::path a = t.write("a.frag", "#include \"m.glsl\"\n");
-  auto r = resolve(a);
-  const auto* d = first_error(r);
-  ASSERT_NE(d, nullptr);
+  auto d = error_in_module(t, "m.glsl", "// module\n#version 450\nfloat m;\n", "a.frag");
+  ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->file, disp(t / "m.glsl"));
   EXPECT_EQ(d->line, 2);
   EXPECT_EQ(d->column, 1);
