@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 
 #include "render/png_writer.h"
@@ -39,55 +40,53 @@ CliRun shadekit(const std::string& args, const std::string& tag) {
 
 std::string out(const std::string& name) { return (kOut / name).string(); }
 
+// The run exited 0 and wrote out(png), a width x height PNG.
+void expect_png(const CliRun& r, const std::string& png, int width, int height) {
+  ASSERT_EQ(r.code, 0) << r.err;
+  Image img;
+  std::string e;
+  ASSERT_TRUE(read_png(out(png), &img, &e)) << e;
+  EXPECT_EQ(img.width, width);
+  EXPECT_EQ(img.height, height);
+}
+
+// The run exited with `code` and its stderr has each of `needles`.
+void expect_exit(const CliRun& r, int code, std::initializer_list<const char*> needles) {
+  EXPECT_EQ(r.code, code);
+  for (const char* n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
+}
+
 TEST(renderCli, WritesAPng) {
   std::filesystem::remove(out("ok.png"));
   CliRun r = shadekit("render --program uber --size 40x30 --samples 2 --uniform roughness=0.3 --uniform "
                    "sk_diffuse_model=1 --shininess 20 -o " + out("ok.png"), "ok");
-  ASSERT_EQ(r.code, 0) << r.err;
-  Image img;
-  std::string e;
-  ASSERT_TRUE(read_png(out("ok.png"), &img, &e)) << e;
-  EXPECT_EQ(img.width, 40);
-  EXPECT_EQ(img.height, 30);
+  expect_png(r, "ok.png", 40, 30);
 }
 
 TEST(renderCli, UnknownUniformIsAnInputErrorNamingIt) {
   CliRun r = shadekit("render --program uber --size 16x16 --uniform sk_rougness=0.3 -o " + out("x.png"), "badname");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("sk_rougness"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("no active uniform"), std::string::npos) << r.err;
+  expect_exit(r, 2, {"sk_rougness", "no active uniform"});
 }
 
 TEST(renderCli, WrongArityOrTypeIsAnInputError) {
   CliRun a = shadekit("render --program uber --size 16x16 --uniform sk_roughness=0.3,0.5 -o " + out("x.png"), "arity");
-  EXPECT_EQ(a.code, 2);
-  EXPECT_NE(a.err.find("'sk_roughness' (float) takes 1 value, got 2"), std::string::npos) << a.err;
+  expect_exit(a, 2, {"'sk_roughness' (float) takes 1 value, got 2"});
   CliRun t = shadekit("render --program uber --size 16x16 --uniform sk_specular_model=2.5 -o " + out("x.png"), "type");
-  EXPECT_EQ(t.code, 2);
-  EXPECT_NE(t.err.find("sk_specular_model"), std::string::npos) << t.err;
+  expect_exit(t, 2, {"sk_specular_model"});
   CliRun s = shadekit("render --program uber --size 16x16 --uniform sk_roughness=abc -o " + out("x.png"), "syntax");
-  EXPECT_EQ(s.code, 2);
-  EXPECT_NE(s.err.find("sk_roughness"), std::string::npos) << s.err;
+  expect_exit(s, 2, {"sk_roughness"});
 }
 
 TEST(renderCli, ConfigFileErrorsNameFileLineColumn) {
   CliRun r = shadekit("render --program uber --config tests/render/data/bad_config.toml -o " + out("x.png"), "config");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("bad_config.toml:4:1:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("shine"), std::string::npos) << r.err;
+  expect_exit(r, 2, {"bad_config.toml:4:1:", "shine"});
   CliRun g = shadekit("render --program uber --config tests/render/data/good_config.toml -o " + out("cfg.png"), "goodconfig");
-  ASSERT_EQ(g.code, 0) << g.err;
-  Image img;
-  std::string e;
-  ASSERT_TRUE(read_png(out("cfg.png"), &img, &e)) << e;
-  EXPECT_EQ(img.width, 48);
-  EXPECT_EQ(img.height, 32);
+  expect_png(g, "cfg.png", 48, 32);
 }
 
 TEST(renderCli, ObjErrorsAndMeshes) {
   CliRun bad = shadekit("render --program lambert --mesh tests/render/data/bad_number.obj -o " + out("x.png"), "obj");
-  EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("bad_number.obj:3:"), std::string::npos) << bad.err;
+  expect_exit(bad, 2, {"bad_number.obj:3:"});
   CliRun cube = shadekit("render --program lambert --size 24x24 --mesh tests/render/data/cube.obj --rotate 30,20 -o " +
                       out("cube.png"), "cube");
   EXPECT_EQ(cube.code, 0) << cube.err;
@@ -106,20 +105,17 @@ TEST(renderCli, UsageErrors) {
 
 TEST(renderCli, NoGlContextIsOneMessageAndExit2) {
   CliRun r = shadekit("render --program uber --backend egl --device 999 -o " + out("x.png"), "noctx");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("no GL context"), std::string::npos) << r.err;
+  expect_exit(r, 2, {"no GL context"});
 }
 
 TEST(renderCli, CompileErrorsAndNanAreDiagnostics) {
   CliRun c = shadekit("render --vertex tests/render/data/nan.vert --fragment tests/render/data/broken.frag -o " +
                    out("x.png"), "compile");
-  EXPECT_EQ(c.code, 1);
-  EXPECT_NE(c.err.find("broken.frag:3:"), std::string::npos) << c.err;
+  expect_exit(c, 1, {"broken.frag:3:"});
   std::filesystem::remove(out("nan.png"));
   CliRun n = shadekit("render --vertex tests/render/data/nan.vert --fragment tests/render/data/nan.frag --size 16x16 "
                    "--uniform u_value=-1 -o " + out("nan.png"), "nan");
-  EXPECT_EQ(n.code, 1);
-  EXPECT_NE(n.err.find("NaN"), std::string::npos) << n.err;
+  expect_exit(n, 1, {"NaN"});
   EXPECT_FALSE(std::filesystem::exists(out("nan.png")));  // nothing written
   CliRun f = shadekit("render --vertex tests/render/data/nan.vert --fragment tests/render/data/nan.frag --size 16x16 "
                    "--uniform u_value=0.5 -o " + out("finite.png"), "finite");
@@ -129,12 +125,8 @@ TEST(renderCli, CompileErrorsAndNanAreDiagnostics) {
 TEST(renderCli, ContactSheetHasOneCellPerValue) {
   CliRun r = shadekit("render --program uber --size 20x20 --samples 0 --uniform sk_specular_model=5 "
                    "--sheet roughness=0.1:0.9:3,shininess=8:64:2 -o " + out("sheet.png"), "sheet2");
-  ASSERT_EQ(r.code, 0) << r.err;
-  Image img;
-  std::string e;
-  ASSERT_TRUE(read_png(out("sheet.png"), &img, &e)) << e;
-  EXPECT_EQ(img.width, 3 * 20 + 4 * 2);                // cells and 2-pixel gaps
-  EXPECT_EQ(img.height, 14 + 2 * (20 + 12) + 3 * 2);  // title, cells with label strips, gaps
+  expect_png(r, "sheet.png", 3 * 20 + 4 * 2,          // cells and 2-pixel gaps
+             14 + 2 * (20 + 12) + 3 * 2);             // title, cells with label strips, gaps
 }
 
 }  // namespace
