@@ -79,17 +79,12 @@ TEST(referenceCookTorrance, RoughnessFloorAndRules) {
 }
 
 TEST(referenceCookTorrance, Reciprocity) {
-  std::mt19937 rng(23);
-  std::normal_distribution<double> g;
-  for (int i = 0; i < 5000; ++i) {
-    const dvec3 N = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
-    const dvec3 L = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
-    const dvec3 V = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
+  test::for_random_triples(23, 5000, [](const dvec3& N, const dvec3& L, const dvec3& V) {
     const double nl = glm::dot(N, L), nv = glm::dot(N, V);
-    if (nl <= 0 || nv <= 0) continue;
+    if (nl <= 0 || nv <= 0) return;
     EXPECT_TRUE(rel_near(cook_torrance(N, L, V, 0.3, 0.2) / nl,
                          cook_torrance(N, V, L, 0.3, 0.2) / nv, 1e-9));
-  }
+  });
 }
 
 }  // namespace

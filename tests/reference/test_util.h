@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "reference/common.h"
@@ -48,6 +49,20 @@ inline ::testing::AssertionResult rel_near(double a, double b, double tol) {
     return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << a << " vs " << b << " (rel "
                                        << std::abs(a - b) / scale << " > " << tol << ")";
+}
+
+// `count` random triples of unit vectors (N, L, V), each the normalized (x, y, z) of three
+// standard normal draws from a std::mt19937 seeded with `seed`: each(N, L, V) for every one.
+template <typename Each>
+void for_random_triples(unsigned seed, int count, Each each) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  for (int i = 0; i < count; ++i) {
+    const dvec3 N = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
+    const dvec3 L = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
+    const dvec3 V = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
+    each(N, L, V);
+  }
 }
 
 inline bool finite_nonneg(double x) { return std::isfinite(x) && x >= 0.0; }

@@ -1,5 +1,4 @@
 // Ward isotropic and anisotropic (Walter form): values from angles, domain rules.
-#include <random>
 
 #include "reference/ward.h"
 #include "test_util.h"
@@ -67,16 +66,11 @@ TEST(referenceWard, WalterFormIsNotTheOtherCirculatingForm) {
 }
 
 TEST(referenceWard, IsotropicEqualsAnisotropicWithEqualRoughness) {
-  std::mt19937 rng(13);
-  std::normal_distribution<double> g;
-  for (int i = 0; i < 3000; ++i) {
-    const dvec3 N = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
-    const dvec3 L = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
-    const dvec3 V = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
+  test::for_random_triples(13, 3000, [](const dvec3& N, const dvec3& L, const dvec3& V) {
     const test::Basis b = test::basis_for(N);
     for (double r : {0.0, 0.15, 0.7})
       EXPECT_TRUE(rel_near(ward(N, L, V, r), ward_anisotropic(N, L, V, b.u, b.v, r, r), 1e-9));
-  }
+  });
 }
 
 TEST(referenceWard, RoughnessFloorAndDomainRules) {
@@ -107,19 +101,14 @@ TEST(referenceWard, GrazingViewerPoleStaysFinite) {
 }
 
 TEST(referenceWard, Reciprocity) {
-  std::mt19937 rng(17);
-  std::normal_distribution<double> g;
-  for (int i = 0; i < 5000; ++i) {
-    const dvec3 N = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
-    const dvec3 L = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
-    const dvec3 V = glm::normalize(dvec3(g(rng), g(rng), g(rng)));
+  test::for_random_triples(17, 5000, [](const dvec3& N, const dvec3& L, const dvec3& V) {
     const double nl = glm::dot(N, L), nv = glm::dot(N, V);
-    if (nl <= 0 || nv <= 0) continue;
+    if (nl <= 0 || nv <= 0) return;
     const test::Basis b = test::basis_for(N);
     EXPECT_TRUE(rel_near(ward(N, L, V, 0.3) / nl, ward(N, V, L, 0.3) / nv, 1e-9));
     EXPECT_TRUE(rel_near(ward_anisotropic(N, L, V, b.u, b.v, 0.1, 0.4) / nl,
                          ward_anisotropic(N, V, L, b.u, b.v, 0.1, 0.4) / nv, 1e-9));
-  }
+  });
 }
 
 }  // namespace
