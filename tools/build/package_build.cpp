@@ -36,6 +36,7 @@ void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Di
   MesaOutcome mo = mesa->validate(pb.target, st);
   pb.mesa = mo.status;
   pb.mesa_note = mo.note;
+  pb.nir_instructions = mo.nir_instructions;
   diags->insert(diags->end(), mo.diags.begin(), mo.diags.end());
   if (mo.status == Check::Skipped) return;
   if ((pb.glslang == Check::Pass) != (mo.status == Check::Pass)) {

@@ -31,6 +31,7 @@ struct ProgramBuild {
   Check mesa = Check::Skipped;
   std::string mesa_note;  // why Mesa was skipped
   std::vector<std::vector<std::uint32_t>> spirv;
+  std::vector<long> nir_instructions;  // per stage, when Mesa counted them (MesaOptions::count_nir)
   double milliseconds = 0;
 };
 
@@ -47,8 +48,7 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts);
 void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
                       std::vector<Diagnostic>* diags);
 
-// The Mesa half of validate_program alone (after glslang passed). Mesa contexts live in
-// this process from then on: GPU work that forks a child must run before it.
+// The Mesa half of validate_program alone (after glslang passed).
 void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags);
 
 // Writes DIR/<target>/<program>.<stage>, .<stage>.map.json, (.spv), (.d). Nothing is

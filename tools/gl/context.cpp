@@ -2,6 +2,8 @@
 // check, and the create_context() dispatcher.
 #include "gl/context.h"
 
+#include <atomic>
+
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -108,7 +110,15 @@ std::string describe(const ContextRequest& r) {
   return fmt::format("{} OpenGL {}.{} {}", where, r.major, r.minor, profile_name(r.profile));
 }
 
+namespace {
+std::atomic<bool> g_made_context{false};
+}  // namespace
+
+bool process_has_context() { return g_made_context.load(); }
+
 std::unique_ptr<Context> create_context(const ContextRequest& request, std::string* error) {
+  // Set before trying: a failed attempt may already have loaded and initialised the driver.
+  g_made_context = true;
   std::string local;
   std::string* err = error ? error : &local;
   err->clear();

@@ -77,6 +77,11 @@ class Context {
 // throws or aborts.
 std::unique_ptr<Context> create_context(const ContextRequest& request, std::string* error);
 
+// Whether this process has ever made a context. Mesa's state then stays in the process: a
+// child forked afterwards that makes a context of its own hangs, so GPU work that forks
+// (run/gpu_batch, validate/mesa_check) checks this first.
+bool process_has_context();
+
 // "OSMesa OpenGL 4.5 compatibility", "EGL surfaceless OpenGL ES 3.0", "EGL device 1 ...".
 std::string describe(const ContextRequest& request);
 const char* backend_name(Backend b);   // "osmesa", "egl"

@@ -1,8 +1,13 @@
 // The second validator: compile and link each variant with the real driver (Mesa), in an
 // OSMesa (or EGL) context of the right profile: compatibility for 1.20 and *compat targets,
-// core 4.5 for core targets, GLES (EGL only) for ES targets.
+// core 4.5 for core targets, GLES (EGL only) for ES targets (validate/mesa_worker.h).
+//
+// The driver runs in a child process forked at the first validation, so this process never
+// makes a Mesa context (a process that has one cannot fork children that make their own: the
+// GPU runner's, the bench's), a driver crash or hang costs one diagnostic, not the run, and
+// Mesa's NIR printout can be captured for instruction counts. Where this process already has
+// a GL context, the work is done in process instead (no NIR counts then).
 #pragma once
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,32 +18,37 @@
 #include "validate/glslang_check.h"
 
 namespace sk {
-namespace gl {
-class Context;
-}
 
 struct MesaOutcome {
   Check status = Check::Skipped;
   std::string note;  // why it was skipped
   std::vector<Diagnostic> diags;
+  std::vector<long> nir_instructions;  // per stage (MesaOptions::count_nir), -1 where not counted
+};
+
+struct MesaOptions {
+  bool count_nir = false;        // count the NIR instructions Mesa hands to the driver
+  double timeout_seconds = 120;  // per program: a driver that takes longer is killed
 };
 
 class MesaValidator {
  public:
-  MesaValidator();
+  explicit MesaValidator(MesaOptions o = {});
   ~MesaValidator();
+  MesaValidator(const MesaValidator&) = delete;
+  MesaValidator& operator=(const MesaValidator&) = delete;
   MesaOutcome validate(const Target& t, const std::vector<StageText>& stages);
   // "llvmpipe (LLVM 15.0.6, 256 bits)" etc. of the last context used; empty if none.
   std::string renderer() const { return renderer_; }
+  // Whether the driver runs in a child process (false: in process, see above).
+  bool isolated() const;
+  // The child's process id, -1 when none runs (for tests of a crashed driver).
+  int worker_pid() const;
 
  private:
-  struct Slot {
-    std::unique_ptr<gl::Context> ctx;
-    std::string error;  // why the context could not be made
-    bool tried = false;
-  };
-  gl::Context* context_for(const Target& t, std::string* why);
-  std::map<int, Slot> slots_;  // 0 compat, 1 core, 2 ES
+  struct Child;
+  std::unique_ptr<Child> child_;
+  MesaOptions options_;
   std::string renderer_;
 };
 
