@@ -228,6 +228,13 @@ int run_here(std::vector<TimedDraw>& draws, std::size_t first, const TimingOptio
   bool queries = can_query && !o.callgrind &&
                  (o.clock == TimingClock::Query || (o.clock == TimingClock::Auto && !llvmpipe));
   h->queries = queries ? 1 : 0;
+  // The first draw of a fresh llvmpipe context times 2-3x slow even after its warm-up frames
+  // (measured: the same program as the first or second of a scene's draws, 250 vs 95 ns/px),
+  // so it runs once untimed and again for real.
+  if (!o.callgrind && first < draws.size()) {
+    h->started = static_cast<int>(first);
+    run_one(*ctx, draws[first], o, queries, &slots[first]);
+  }
   for (std::size_t i = first; i < draws.size(); ++i) {
     h->started = static_cast<int>(i);
     run_one(*ctx, draws[i], o, queries, &slots[i]);
