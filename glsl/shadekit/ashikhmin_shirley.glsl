@@ -59,7 +59,7 @@ float sk_ashikhmin_shirley_specular_frame(vec3 N, vec3 L, vec3 V, vec3 t1, vec3 
   }
   float norm = sqrt((eu + 1.0) * (ev + 1.0)) / (8.0 * SK_PI);
   float denom = max(h_dot_l * max(cos_l, cos_v), SK_MIN_DENOMINATOR);  // pole at the horizon
-  return norm * lobe * sk_schlick(h_dot_l, F0) / denom;
+  return norm * lobe * SK_FRESNEL_FN(h_dot_l, F0) / denom;
 }
 
 float sk_ashikhmin_shirley_specular(vec3 N, vec3 L, vec3 V, float nu, float nv, float F0) {

@@ -48,7 +48,7 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   float gauss = exp(-(dot(t, t) / c2) / r2);          // tan^2 = |N x H|^2 / (N.H)^2
   if (gauss == 0.0) return 0.0;                       // limit 0; (N.H)^4 may be 0 too
   float R = gauss / (r2 * c2 * c2);
-  return sk_schlick(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v) * R;
+  return SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v) * R;
 }
 
 #endif  // SK_COOK_TORRANCE_GLSL

@@ -5,6 +5,9 @@
 //   sk_schlick3(cos_theta, F0)      vec3 F0 (a colour, e.g. M_s) -> vec3
 //   sk_schlick_pow(cos_theta, F0)   variant: (1 - x)^5 as pow(1 - x, 5.0) (compared in tests)
 // cos_theta: the cosine of the incidence angle (H.V or H.L), F0 in [0, 1].
+// The models (cook_torrance.glsl, ashikhmin_shirley.glsl) call SK_FRESNEL_FN, sk_schlick unless
+// it is defined before this file is included (e.g. -D SK_FRESNEL_FN=sk_schlick_pow): the hook a
+// scene's error budget uses to choose the form (docs/scenes.md).
 // Hard cases (as the reference, tools/reference/fresnel.h):
 // - cos_theta slightly above 1 (a rounded dot product) would make the base 1 - x negative
 //   (pow of a negative base is NaN on Mesa): cos_theta is clamped to [0, 1], so x >= 1 gives F0;
@@ -36,5 +39,9 @@ float sk_schlick_pow(float cos_theta, float F0) {
   float w = m > 0.0 ? pow(m, 5.0) : 0.0;
   return f0 + (1.0 - f0) * w;
 }
+
+#ifndef SK_FRESNEL_FN
+#define SK_FRESNEL_FN sk_schlick
+#endif
 
 #endif  // SK_FRESNEL_GLSL

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
@@ -15,6 +16,7 @@
 #include "render/mesh.h"
 #include "scene/report.h"
 #include "scene/scene_build.h"
+#include "validate/mesa_check.h"
 
 namespace sk {
 namespace {
@@ -52,6 +54,7 @@ SceneBuildOptions options(const fs::path& out) {
   o.root = kRoot;
   o.out = out;
   o.measure_programs = false;
+  o.cost = CostMeasure::Wall;  // callgrind has its own test (sceneCost)
   return o;
 }
 
@@ -101,12 +104,15 @@ TEST(sceneBuild, ProgramsContainOnlyTheirModelsAndValidateEverywhere) {
   EXPECT_NE(report.find("| lambert-ward | plastic | 450 |"), std::string::npos) << report;
 }
 
-TEST(sceneBuild, SpecializedProgramsRenderLikeTheUberProgram) {
-  SceneBuild b = build_scene(scene_file("two.toml", kTwoModels), options(fs::temp_directory_path() / "sk-scene-out1"));
-  ASSERT_TRUE(b.ok());
+// Renders every program of the scene on 120 and 450 next to the program with every model
+// (the uber-program; per-vertex: Gouraud with SK_SELECT_AT_RUNTIME) with the selectors set.
+void expect_renders_like_the_program_with_every_model(const char* scene_text, const char* name) {
+  SceneBuild b = build_scene(scene_file(name, scene_text), options(fs::temp_directory_path() / "sk-scene-out1"));
+  ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
   Mesh sphere = make_sphere(40, 20);
   RenderTarget rt;
   rt.width = rt.height = 96;
+  int compared = 0;
   for (const char* tn : {"120", "450"}) {
     const Target t = *parse_target(tn);
     std::string err;
@@ -133,20 +139,22 @@ TEST(sceneBuild, SpecializedProgramsRenderLikeTheUberProgram) {
       base.projection = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 10.0f);
       ShadingState ss = base, su = base;
       set_material_uniforms(*m, p.uniforms, &ss);
-      // The uber-program of the same target and light count, selectors set.
       ProgramBuild ub;
+      const char* dir = b.scene.per_vertex ? "glsl/programs/gouraud/gouraud" : "glsl/programs/uber/uber";
       for (Stage st : {Stage::Vertex, Stage::Fragment}) {
         VariantRequest vr;
-        vr.source = kRoot / (st == Stage::Vertex ? "glsl/programs/uber/uber.vert" : "glsl/programs/uber/uber.frag");
+        vr.source = kRoot / fmt::format("{}.{}", dir, st == Stage::Vertex ? "vert" : "frag");
         vr.stage = st;
         vr.target = t;
         vr.include_dirs = {kRoot / "glsl"};
         vr.defines = uber_defines(b.scene);
-        vr.max_lights = 2;
+        vr.max_lights = static_cast<int>(b.scene.lights.size());
         ub.stages.push_back(generate_variant(vr));
         ASSERT_TRUE(ub.stages.back().ok());
       }
-      set_material_uniforms(*m, reflect_uniforms(t, ub.stages), &su);
+      std::vector<UniformInfo> uu = reflect_uniforms(t, ub.stages);
+      EXPECT_TRUE(std::any_of(uu.begin(), uu.end(), [](const UniformInfo& u) { return u.name == "sk_diffuse_model"; }));
+      set_material_uniforms(*m, uu, &su);
       Image a, c;
       ASSERT_TRUE(render_with_program(*ctx, p.build.stages[0].text_plain, p.build.stages[1].text_plain,
                                       t.legacy_builtins(), sphere, ss, rt, &a, &err))
@@ -159,8 +167,136 @@ TEST(sceneBuild, SpecializedProgramsRenderLikeTheUberProgram) {
       float bright = 0;
       for (std::size_t i = 0; i < a.rgba.size(); i += 4) bright = std::max(bright, a.rgba[i]);
       EXPECT_GT(bright, 0.1f);
+      ++compared;
     }
   }
+  EXPECT_EQ(compared, static_cast<int>(2 * b.plan.programs.size()));
+}
+
+TEST(sceneBuild, SpecializedProgramsRenderLikeTheUberProgram) {
+  expect_renders_like_the_program_with_every_model(kTwoModels, "two.toml");  // a directional and a point light
+}
+
+const char* kDirectional = R"([scene]
+targets = ["120", "450", "300es"]
+[[light]]
+direction = [0.4, 0.6, 1.0]
+[[light]]
+direction = [-0.5, 0.1, 1.0]
+color = [0.4, 0.4, 0.5]
+[[material]]
+name = "metal"
+diffuse = "lambert"
+specular = "cook_torrance"
+roughness = 0.3
+F0 = 0.5
+[[material]]
+name = "satin"
+diffuse = "ashikhmin_shirley"
+specular = "ashikhmin_shirley"
+nu = 20
+nv = 200
+F0 = 0.1
+)";
+
+const char* kPoint = R"([scene]
+targets = ["120", "450"]
+[[light]]
+type = "point"
+position = [2.0, 1.5, 1.0]
+[[material]]
+name = "clay"
+diffuse = "oren_nayar"
+specular = "blinn_phong"
+roughness = 0.4
+shininess = 32
+)";
+
+const char* kPerVertex = R"([scene]
+shading = "per_vertex"
+targets = ["120", "450"]
+[[light]]
+direction = [0.0, 0.5, 1.0]
+[[light]]
+type = "point"
+position = [-2.0, 1.0, 2.0]
+[[material]]
+name = "matte"
+diffuse = "lambert"
+specular = "blinn_phong"
+shininess = 24
+[[material]]
+name = "rough"
+diffuse = "oren_nayar"
+specular = "ward"
+roughness = 0.35
+)";
+
+TEST(sceneBuild, DirectionalLightsOnlyRenderLikeTheUberProgram) {
+  expect_renders_like_the_program_with_every_model(kDirectional, "directional.toml");
+}
+
+TEST(sceneBuild, PointLightsOnlyRenderLikeTheUberProgram) {
+  expect_renders_like_the_program_with_every_model(kPoint, "point.toml");
+}
+
+TEST(sceneBuild, PerVertexProgramsRenderLikeTheGouraudProgramWithEveryModel) {
+  expect_renders_like_the_program_with_every_model(kPerVertex, "per_vertex.toml");
+}
+
+TEST(sceneBuild, LightKindsAreFixedAtCompileTime) {
+  struct Case {
+    const char* text;
+    const char* define;  // SK_LIGHT_KIND, "" when mixed
+  };
+  for (Case c : {Case{kDirectional, "SK_LIGHTS_DIRECTIONAL"}, Case{kPoint, "SK_LIGHTS_POINT"}, Case{kTwoModels, ""}}) {
+    SceneBuild b = build_scene(scene_file("kinds.toml", c.text), options(fs::temp_directory_path() / "sk-scene-kinds"));
+    ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
+    for (const auto& p : b.programs) {
+      SCOPED_TRACE(p.build.program + " on " + p.build.target.name() + " " + c.define);
+      std::string vert = p.build.stages[0].text, frag = p.build.stages[1].text;
+      bool runtime_test = frag.find("lp.w == 0.0") != std::string::npos || vert.find("lp.w == 0.0") != std::string::npos;
+      EXPECT_EQ(runtime_test, std::string(c.define).empty());
+      if (!std::string(c.define).empty()) {
+        EXPECT_NE(vert.find(std::string("#define SK_LIGHT_KIND ") + c.define), std::string::npos);
+      }
+      // Directional lights only: L is uniform over the surface, no per-light varyings.
+      bool varyings = frag.find("v_light") != std::string::npos;
+      EXPECT_EQ(varyings, std::string(c.define) != "SK_LIGHTS_DIRECTIONAL");
+    }
+  }
+}
+
+TEST(sceneBuild, PerVertexProgramsAreComparedWithTheGouraudProgram) {
+  SceneBuildOptions o = options(fs::temp_directory_path() / "sk-scene-pv");
+  SceneBuild b = build_scene(scene_file("pv.toml", kPerVertex), o);
+  ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
+  ASSERT_EQ(b.programs.size(), 4u);
+  for (const auto& p : b.programs) {
+    SCOPED_TRACE(p.build.program + " on " + p.build.target.name());
+    EXPECT_NE(p.build.stages[0].text.find("v_color ="), std::string::npos);  // lit per vertex
+    EXPECT_LT(p.fig.flat_bytes, p.uber.flat_bytes);
+    EXPECT_LT(p.fig.uniforms, p.uber.uniforms);
+  }
+  std::string report = report_markdown(b);
+  EXPECT_NE(report.find("Gouraud program with every model"), std::string::npos) << report;
+}
+
+TEST(sceneBuild, ReportCountsMesaNirInstructions) {
+  MesaOptions mo;
+  mo.count_nir = true;
+  MesaValidator mesa(mo);
+  SceneBuildOptions o = options(fs::temp_directory_path() / "sk-scene-nir");
+  o.mesa = &mesa;
+  SceneBuild b = build_scene(scene_file("nir.toml", kTwoModels), o);
+  ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
+  for (const auto& p : b.programs) {
+    SCOPED_TRACE(p.build.program + " on " + p.build.target.name());
+    EXPECT_EQ(p.build.mesa, Check::Pass);
+    EXPECT_GT(p.fig.nir_instructions, 50);
+    EXPECT_LT(p.fig.nir_instructions, p.uber.nir_instructions / 2);  // one model of ten
+  }
+  EXPECT_NE(report_markdown(b).find("Mesa NIR instructions"), std::string::npos);
 }
 
 std::string budget_scene(const std::string& model_key, double budget, const char* range = "[0.2, 0.5]") {
@@ -198,6 +334,83 @@ TEST(sceneBudget, ImpossibleBudgetNamesTheSceneLine) {
   std::string err;
   EXPECT_FALSE(write_scene(b, budget_dir() / "never", &err));
   EXPECT_FALSE(fs::exists(budget_dir() / "never"));
+}
+
+TEST(sceneBudget, FresnelFormIsMeasuredForTheModelsThatCallIt) {
+  std::string text = std::string("[scene]\ntargets = [\"450\"]\n[[light]]\ndirection = [0, 0, 1]\n") +
+                     "[[material]]\nname = \"metal\"\nspecular = \"cook_torrance\"\nroughness = 0.3\n" +
+                     "F0 = [0.02, 0.9]\nmax_rel_error = 1e-3\n" +
+                     "[[material]]\nname = \"matte\"\nspecular = \"phong\"\nmax_rel_error = 1e-3\n";
+  SceneBuild b = build_scene(scene_file("fresnel.toml", text), options(budget_dir()));
+  ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
+  std::vector<std::string> fresnel_lines;
+  for (const auto& w : b.plan.why)
+    if (w.find(": fresnel (") != std::string::npos) fresnel_lines.push_back(w);
+  ASSERT_EQ(fresnel_lines.size(), 1u);  // metal only: Phong has no Fresnel factor
+  EXPECT_EQ(fresnel_lines[0].rfind("metal: fresnel (budget 0.001, F0 [0.02, 0.9], 450)", 0), 0u) << fresnel_lines[0];
+  EXPECT_NE(fresnel_lines[0].find("exact sk_schlick (max rel"), std::string::npos);
+  EXPECT_NE(fresnel_lines[0].find("pow sk_schlick_pow (max rel"), std::string::npos);
+  const PlannedProgram& metal = b.plan.programs[b.plan.program_of.at("metal")];
+  bool has_define = false;
+  for (const auto& [k, v] : metal.defines) has_define |= k == "SK_FRESNEL_FORM";
+  EXPECT_TRUE(has_define);
+  EXPECT_TRUE(metal.forms == std::vector<std::string>{"fresnel=exact"} ||
+              metal.forms == std::vector<std::string>{"fresnel=pow"});
+}
+
+TEST(scenePlan, FresnelPowFormReachesTheModels) {
+  std::string text = std::string("[scene]\ntargets = [\"450\"]\n[[light]]\ndirection = [0, 0, 1]\n") +
+                     "[[material]]\nname = \"metal\"\nspecular = \"cook_torrance\"\nroughness = 0.3\n";
+  Scene sc = load_scene(scene_file("fresnel_plan.toml", text));
+  FormChoice fc;
+  fc.model = "fresnel";
+  fc.define = "SK_FRESNEL_FORM";
+  fc.candidates = {{"exact", "SK_FORM_EXACT", "sk_schlick", {}, true}, {"pow", "SK_FORM_POW", "sk_schlick_pow", {}, true}};
+  fc.pick = 1;
+  ScenePlan plan = plan_scene(sc, {{fc}}, false);
+  ASSERT_EQ(plan.programs.size(), 1u);
+  EXPECT_EQ(plan.programs[0].name, "lambert-cook_torrance_fresnel_pow");
+  VariantRequest vr;
+  vr.source = kRoot / "glsl/programs/uber/uber.frag";
+  vr.stage = Stage::Fragment;
+  vr.target = *parse_target("450");
+  vr.include_dirs = {kRoot / "glsl"};
+  vr.defines = plan.programs[0].defines;
+  Variant v = generate_variant(vr);
+  ASSERT_TRUE(v.ok());
+  // The resolver leaves inactive text out: the hook's define is in the output only when taken.
+  EXPECT_NE(v.text.find("#define SK_FRESNEL_FN sk_schlick_pow"), std::string::npos);
+  EXPECT_NE(v.text.find("SK_FRESNEL_FN(h_dot_v, F0)"), std::string::npos);
+}
+
+TEST(sceneCost, CallgrindCostIsDeterministic) {
+  if (!callgrind_usable()) GTEST_SKIP() << "no callgrind here (valgrind missing or a sanitizer build)";
+  Scene sc = load_scene(scene_file("cg.toml", budget_scene("specular = \"ward\"", 1e-2, "0.3")));
+  std::vector<std::vector<FormChoice>> runs;
+  for (int i = 0; i < 2; ++i) {
+    FiguresCache cache;  // empty: everything measured again
+    ChoiceOptions co;
+    co.root = kRoot;
+    co.target = *parse_target("450");
+    co.size = 32;
+    co.cache = &cache;
+    co.cost = CostMeasure::Callgrind;
+    co.callgrind_size = 32;
+    co.shadekit = fs::path(SHADEKIT_BINARY_DIR) / "tools/cli/shadekit";
+    std::vector<Diagnostic> diags;
+    runs.emplace_back();
+    ASSERT_TRUE(choose_forms(sc, sc.materials[0], co, &runs.back(), &diags))
+        << (diags.empty() ? "" : format_gcc(diags.front()));
+    ASSERT_EQ(runs.back().size(), 1u);
+    EXPECT_NE(runs.back()[0].why.find("cheapest by callgrind Ir"), std::string::npos) << runs.back()[0].why;
+  }
+  ASSERT_EQ(runs[0][0].candidates.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    double a = runs[0][0].candidates[i].fig.ir, b = runs[1][0].candidates[i].fig.ir;
+    EXPECT_GT(a, 1.0);
+    EXPECT_NEAR(a, b, 1e-4 * a) << runs[0][0].candidates[i].function;
+  }
+  EXPECT_EQ(runs[0][0].pick, runs[1][0].pick);
 }
 
 std::map<std::string, std::string> files_under(const fs::path& dir) {

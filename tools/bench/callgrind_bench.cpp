@@ -28,8 +28,9 @@ double parse_callgrind_total(const fs::path& file) {
 }
 
 bool callgrind_run(const std::string& self, const std::vector<std::string>& args, bool empty, const fs::path& out,
-                   double* ir, std::string* error) {
-  std::string cmd = fmt::format("LP_NUM_THREADS=0 valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file='{}' '{}'",
+                   double* ir, std::string* error, const fs::path& cwd) {
+  std::string cmd = cwd.empty() ? "" : fmt::format("cd '{}' && ", cwd.string());
+  cmd += fmt::format("LP_NUM_THREADS=0 valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file='{}' '{}'",
                                 out.string(), self);
   for (const auto& a : args) cmd += " '" + a + "'";
   cmd += fmt::format(" --callgrind-child {} >'{}.log' 2>&1", empty ? "empty" : "fn", out.string());

@@ -24,6 +24,7 @@ struct BuildArgs {
   std::vector<std::string> targets, defines, includes;
   bool depfile = false, spirv = false, no_mesa = false;
   std::string scene;  // --scene: build a scene's specialized programs (tools/scene)
+  std::string cost = "auto";  // --cost: how formulation costs are measured
   bool bake_constants = false;
 };
 
@@ -70,14 +71,25 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--no-mesa", args->no_mesa, "Validate with glslang only");
   cmd->add_option("--scene", args->scene, "Build the specialized programs of a scene.toml (docs/scenes.md)");
   cmd->add_flag("--bake-constants", args->bake_constants, "With --scene: fold fixed parameter values in as constants");
+  cmd->add_option("--cost", args->cost,
+                  "With --scene: formulation cost by callgrind instructions (deterministic), wall-clock ns, or auto "
+                  "(callgrind when valgrind is here)")
+      ->check(CLI::IsMember({"auto", "callgrind", "wall"}))
+      ->capture_default_str();
   cmd->callback([args, &common, exit_code] {
     if (!args->scene.empty()) {
       SceneBuildOptions so;
       so.root = fs::exists(args->manifest) ? fs::absolute(args->manifest).parent_path() : fs::current_path();
       so.out = args->out;
       so.bake_constants = args->bake_constants;
+      so.shadekit = fs::read_symlink("/proc/self/exe");  // run under valgrind for callgrind costs
+      so.cost = args->cost == "callgrind" ? CostMeasure::Callgrind
+                : args->cost == "wall"    ? CostMeasure::Wall
+                                          : CostMeasure::Auto;
       std::unique_ptr<MesaValidator> mesa;
-      if (!args->no_mesa) so.mesa = (mesa = std::make_unique<MesaValidator>()).get();
+      MesaOptions mo;
+      mo.count_nir = true;  // the report's NIR instruction counts
+      if (!args->no_mesa) so.mesa = (mesa = std::make_unique<MesaValidator>(mo)).get();
       SceneBuild sb = build_scene(args->scene, so);
       std::string err;
       bool wrote = sb.ok() && write_scene(sb, args->out, &err);

@@ -5,7 +5,17 @@
 namespace sk {
 
 Defines uber_defines(const Scene& scene) {
-  return {{"SK_NUM_LIGHTS", std::to_string(scene.lights.size())}};
+  Defines d = {{"SK_NUM_LIGHTS", std::to_string(scene.lights.size())}};
+  if (scene.per_vertex) d.emplace_back("SK_SELECT_AT_RUNTIME", "1");  // gouraud.vert keeps every model
+  return d;
+}
+
+std::string light_kind_macro(const Scene& scene) {
+  std::size_t points = 0;
+  for (const auto& l : scene.lights) points += l.point ? 1 : 0;
+  if (points == 0) return "SK_LIGHTS_DIRECTIONAL";
+  if (points == scene.lights.size()) return "SK_LIGHTS_POINT";
+  return "";  // mixed: position.w decides at run time
 }
 
 ScenePlan plan_scene(const Scene& scene, const std::vector<std::vector<FormChoice>>& choices, bool bake) {
@@ -20,6 +30,7 @@ ScenePlan plan_scene(const Scene& scene, const std::vector<std::vector<FormChoic
     const ModelInfo* s = find_model(specular_models(), m.specular);
     p.defines = {{"SK_DIFFUSE", d->macro}, {"SK_SPECULAR", s->macro},
                  {"SK_NUM_LIGHTS", std::to_string(scene.lights.size())}};
+    if (std::string k = light_kind_macro(scene); !k.empty()) p.defines.emplace_back("SK_LIGHT_KIND", k);
     std::string dname = m.diffuse, sname = m.specular;
     for (const FormChoice& fc : choices[i]) {
       p.defines.emplace_back(fc.define, fc.macro());
@@ -27,6 +38,7 @@ ScenePlan plan_scene(const Scene& scene, const std::vector<std::vector<FormChoic
       std::string suffix = fc.form() == "exact" ? "" : "_" + fc.form();
       if (fc.model == m.diffuse) dname += suffix;
       if (fc.model == m.specular) sname += suffix;
+      if (fc.model == "fresnel") sname += suffix.empty() ? "" : "_fresnel" + suffix;
       plan.why.push_back(fc.why);
     }
     p.name = dname + "-" + sname;

@@ -30,7 +30,11 @@ struct ScenePlan {
 // choices[i]: the formulations of scene.materials[i] (choose_forms).
 ScenePlan plan_scene(const Scene& scene, const std::vector<std::vector<FormChoice>>& choices, bool bake_constants);
 
-// The uber-program's defines for the same scene (only the light count fixed).
+// The uber-program's defines for the same scene: only the light count fixed (per-vertex
+// scenes: the Gouraud program with every model, SK_SELECT_AT_RUNTIME).
 Defines uber_defines(const Scene& scene);
+
+// SK_LIGHTS_DIRECTIONAL / SK_LIGHTS_POINT when every light is of that kind, "" when mixed.
+std::string light_kind_macro(const Scene& scene);
 
 }  // namespace sk

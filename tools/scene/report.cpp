@@ -11,6 +11,11 @@ namespace {
 std::string ns(double v) { return v < 0 ? "-" : fmt::format("{:.2f}", v); }
 std::string ins(long v) { return v < 0 ? "-" : std::to_string(v); }
 
+// What each specialized program is compared with: the program with every model.
+const char* twin(const SceneBuild& b) {
+  return b.scene.per_vertex ? "Gouraud program with every model" : "uber-program";
+}
+
 std::string materials_of(const SceneBuild& b, const SceneProgramBuild& p) {
   std::string s;
   for (const auto& m : b.plan.programs[p.plan_index].materials) s += (s.empty() ? "" : ",") + m;
@@ -18,7 +23,7 @@ std::string materials_of(const SceneBuild& b, const SceneProgramBuild& p) {
 }
 
 struct Row {
-  std::string program, materials, target, bytes, uniforms, spirv, nsp;
+  std::string program, materials, target, bytes, uniforms, spirv, nir, nsp;
 };
 
 std::vector<Row> rows(const SceneBuild& b) {
@@ -28,6 +33,7 @@ std::vector<Row> rows(const SceneBuild& b) {
                    fmt::format("{} / {}", p.fig.flat_bytes, p.uber.flat_bytes),
                    fmt::format("{} / {}", p.fig.uniforms, p.uber.uniforms),
                    fmt::format("{} / {}", ins(p.fig.spirv_instructions), ins(p.uber.spirv_instructions)),
+                   fmt::format("{} / {}", ins(p.fig.nir_instructions), ins(p.uber.nir_instructions)),
                    fmt::format("{} / {}", ns(p.fig.ns_per_pixel), ns(p.uber.ns_per_pixel))});
   return out;
 }
@@ -38,21 +44,22 @@ std::string report_table(const SceneBuild& b) {
   std::string s;
   for (const auto& w : b.plan.why) s += w + "\n";
   std::vector<Row> rs = rows(b);
-  Row head{"program", "materials", "target", "bytes", "uniforms", "SPIR-V ins", "ns/pixel"};
-  std::size_t w[7] = {0};
+  Row head{"program", "materials", "target", "bytes", "uniforms", "SPIR-V ins", "NIR ins", "ns/pixel"};
+  std::size_t w[8] = {0};
   auto fit = [&](const Row& r) {
-    const std::string* c[] = {&r.program, &r.materials, &r.target, &r.bytes, &r.uniforms, &r.spirv, &r.nsp};
-    for (int i = 0; i < 7; ++i) w[i] = std::max(w[i], c[i]->size() + 2);
+    const std::string* c[] = {&r.program, &r.materials, &r.target, &r.bytes, &r.uniforms, &r.spirv, &r.nir, &r.nsp};
+    for (int i = 0; i < 8; ++i) w[i] = std::max(w[i], c[i]->size() + 2);
   };
   fit(head);
   for (const auto& r : rs) fit(r);
   auto line = [&](const Row& r) {
-    return fmt::format("{:<{}}{:<{}}{:<{}}{:<{}}{:<{}}{:<{}}{}\n", r.program, w[0], r.materials, w[1], r.target, w[2],
-                       r.bytes, w[3], r.uniforms, w[4], r.spirv, w[5], r.nsp);
+    return fmt::format("{:<{}}{:<{}}{:<{}}{:<{}}{:<{}}{:<{}}{:<{}}{}\n", r.program, w[0], r.materials, w[1], r.target,
+                       w[2], r.bytes, w[3], r.uniforms, w[4], r.spirv, w[5], r.nir, w[6], r.nsp);
   };
   s += line(head);
   for (const auto& r : rs) s += line(r);
-  s += "(cells: specialized / uber-program for the same material; ns/pixel on a lit sphere, target 450)\n";
+  s += fmt::format("(cells: specialized / {} for the same material; ns/pixel on a lit sphere, target 450)\n",
+                   twin(b));
   return s;
 }
 
@@ -67,14 +74,18 @@ std::string report_markdown(const SceneBuild& b) {
     for (const auto& w : b.plan.why) s += "- " + w + "\n";
     s += "\n";
   }
-  s += "## Programs\n\nEach cell: specialized / uber-program (selector uniforms) for the same material.\n\n";
-  s += "| program | materials | target | flattened bytes | active uniforms | SPIR-V instructions | ns/pixel |\n";
-  s += "|---|---|---|---|---|---|---|\n";
+  s += fmt::format("## Programs\n\nEach cell: specialized / {} (selector uniforms) for the same material.\n\n",
+                   twin(b));
+  s += "| program | materials | target | flattened bytes | active uniforms | SPIR-V instructions | Mesa NIR "
+       "instructions | ns/pixel |\n";
+  s += "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows(b))
-    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.program, r.materials, r.target, r.bytes, r.uniforms,
-                     r.spirv, r.nsp);
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.program, r.materials, r.target, r.bytes,
+                     r.uniforms, r.spirv, r.nir, r.nsp);
   s += "\nns/pixel: median of timed frames of a 256x256 lit sphere / covered pixels, llvmpipe (OSMesa), "
-       "target 450; cached in .shadekit-cache/figures.json. Mesa NIR counts: not measured.\n";
+       "target 450; cached in .shadekit-cache/figures.json. SPIR-V: instructions of both stages' modules (core "
+       "targets). Mesa NIR: instructions of both stages as Mesa hands them to the driver (ST_DEBUG=nir), \"-\" "
+       "where Mesa did not validate (--no-mesa, targets above 4.50).\n";
   return s;
 }
 

@@ -43,6 +43,10 @@ bool make_stages(const SceneBuildOptions& o, const Scene& sc, const Target& t, c
 
 ProgramFigures static_figures(const ProgramBuild& pb, std::size_t uniforms) {
   ProgramFigures f;
+  if (pb.nir_instructions.size() == pb.stages.size()) {
+    f.nir_instructions = 0;
+    for (long n : pb.nir_instructions) f.nir_instructions = n < 0 || f.nir_instructions < 0 ? -1 : f.nir_instructions + n;
+  }
   for (const auto& v : pb.stages) f.flat_bytes += v.text.size();
   f.uniforms = uniforms;
   if (!pb.spirv.empty()) {
@@ -133,8 +137,8 @@ void measure_programs(SceneBuild& b, FiguresCache& cache,
   if (draws.empty()) return;
   TimingOptions to;
   to.context = context_for(*parse_target("450"), gl::Backend::OSMesa, -1);
-  to.warmup = 1;
-  to.frames = 5;
+  to.warmup = 4;
+  to.frames = 7;
   TimingRun tr = run_timed_draws(draws, to);
   for (std::size_t i = 0; i < draws.size(); ++i) {
     if (!tr.context_ok || !draws[i].ok || draws[i].covered <= 0) {
@@ -171,6 +175,8 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
   co.seed = o.seed;
   co.size = o.figure_size;
   co.cache = &cache;
+  co.cost = o.cost;
+  co.shadekit = o.shadekit;
   std::vector<std::vector<FormChoice>> choices;
   for (const auto& m : b.scene.materials) {
     choices.emplace_back();
@@ -191,16 +197,14 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
       sp.build.target = t;
       if (!make_stages(o, b.scene, t, pp.defines, b.scene.per_vertex, &sp.build, &b.diags)) return b;
       bool spirv = !t.es && t.version >= 330;
-      // glslang now; Mesa after the timing draws (a child forked after this process made
-      // a Mesa context hangs).
-      validate_program(sp.build, spirv, nullptr, &b.diags);
+      validate_program(sp.build, spirv, o.mesa, &b.diags);
       sp.uniforms = reflect_uniforms(t, sp.build.stages);
       sp.fig = static_figures(sp.build, sp.uniforms.size());
       ProgramBuild ub;
-      ub.program = "uber";
+      ub.program = b.scene.per_vertex ? "gouraud" : "uber";
       ub.target = t;
-      if (!make_stages(o, b.scene, t, uber_defines(b.scene), false, &ub, &b.diags)) return b;
-      validate_program(ub, spirv, nullptr, &b.diags);
+      if (!make_stages(o, b.scene, t, uber_defines(b.scene), b.scene.per_vertex, &ub, &b.diags)) return b;
+      validate_program(ub, spirv, o.mesa, &b.diags);
       uber_u.push_back(reflect_uniforms(t, ub.stages));
       sp.uber = static_figures(ub, uber_u.back().size());
       ubers.push_back(std::move(ub));
@@ -211,9 +215,6 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
   }
   if (!b.ok()) return b;
   if (o.measure_programs) measure_programs(b, cache, ubers, uber_u);
-  if (o.mesa)
-    for (auto& p : b.programs)
-      if (p.build.glslang == Check::Pass) mesa_validate_program(p.build, o.mesa, &b.diags);
   b.cache_json = cache.to_json();
   return b;
 }

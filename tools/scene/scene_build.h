@@ -22,6 +22,7 @@ struct ProgramFigures {
   std::size_t flat_bytes = 0;  // vertex + fragment flattened sizes
   std::size_t uniforms = 0;    // active uniforms
   long spirv_instructions = -1;  // both stages; -1 when no core target
+  long nir_instructions = -1;    // both stages, Mesa's NIR (ST_DEBUG=nir); -1 when not counted
   double ns_per_pixel = -1;      // sphere draw; -1 when not measured
 };
 
@@ -37,7 +38,9 @@ struct SceneBuildOptions {
   std::filesystem::path out;    // DIR: the cache lives in DIR/.shadekit-cache/
   bool bake_constants = false;
   bool measure_programs = true; // time specialized and uber programs (report)
-  MesaValidator* mesa = nullptr;
+  MesaValidator* mesa = nullptr;  // made with MesaOptions::count_nir for the NIR counts
+  CostMeasure cost = CostMeasure::Auto;  // how formulations' costs are measured
+  std::filesystem::path shadekit;        // the CLI callgrind runs; empty: no callgrind
   std::uint64_t seed = 7;
   int figure_size = 128;
 };

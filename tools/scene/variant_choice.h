@@ -19,10 +19,11 @@
 namespace sk {
 
 struct Figures {
-  double max_rel = 0, p99_rel = 0, ns = 0;  // ns: per evaluation and pixel
+  double max_rel = 0, p99_rel = 0, ns = 0;  // ns: per evaluation and pixel (wall clock)
+  double ir = -1;  // callgrind instructions per evaluation on llvmpipe; < 0: not measured
 };
 
-// figures.json: { "KEY": { "max_rel": .., "p99_rel": .., "ns": .. }, ... } (sorted keys).
+// figures.json: { "KEY": { "max_rel": .., "p99_rel": .., "ns": .., "ir": .. }, ... } (sorted keys).
 class FiguresCache {
  public:
   bool load(const std::filesystem::path& file, std::string* error);  // a missing file is empty
@@ -44,7 +45,7 @@ struct Candidate {
 };
 
 struct FormChoice {
-  std::string model;   // "oren_nayar", "ward"
+  std::string model;   // "oren_nayar", "ward", "fresnel"
   std::string define;  // SK_OREN_NAYAR_FORM
   std::vector<Candidate> candidates;  // empty without a budget (the exact form)
   std::size_t pick = 0;
@@ -53,6 +54,11 @@ struct FormChoice {
   std::string why;     // one line: candidates with error and cost, the pick
 };
 
+// How the cost of a formulation is measured: callgrind's instruction count of one llvmpipe draw
+// (deterministic: the same on every run) or the wall clock (noisy; the cache keeps reruns
+// byte-identical). Auto: callgrind when this build has it and valgrind is on PATH.
+enum class CostMeasure { Auto, Callgrind, Wall };
+
 struct ChoiceOptions {
   std::filesystem::path root;  // the package root: glsl/, tests/functions/
   Target target;               // where figures are measured (default 450)
@@ -60,16 +66,27 @@ struct ChoiceOptions {
   int size = 128;              // size x size cases and pixels
   FiguresCache* cache = nullptr;
   double timeout_seconds = 300;
+  CostMeasure cost = CostMeasure::Auto;
+  int callgrind_size = 64;     // pixels a side of the instrumented draw
+  std::filesystem::path shadekit;  // the CLI run under valgrind; empty: no callgrind (Auto: wall)
 };
 
-// The models with several formulations, and theirs (exact first).
+// Whether callgrind can measure here (this build has valgrind/callgrind.h, valgrind runs).
+bool callgrind_usable();
+
+// The models (or model parts: the Fresnel factor) with several formulations, and theirs
+// (exact first), the parameter their error is swept over and the module they live in.
 struct FormFamily {
   std::string model, define, exact_function;
   std::vector<std::pair<std::string, std::string>> forms;  // form name -> function
+  std::string param;                  // "roughness", "F0"
+  std::string module;                 // under glsl/shadekit/
+  std::vector<std::string> used_by;   // scene models that call it
 };
 const std::vector<FormFamily>& form_families();
 
 // Index of the cheapest candidate that meets the budget (ties: the earlier); -1 when none.
+// Cheapest by Ir when every candidate has it, else by ns.
 int pick_cheapest(std::vector<Candidate>& candidates, double budget);
 
 // The formulations of one material: with a budget, measured (or cached) and chosen; without,

@@ -2,11 +2,15 @@
 // default models (Lambert + Blinn-Phong), an infinite viewer (V = (0, 0, 1), as
 // GL_LIGHT_MODEL_LOCAL_VIEWER = false) and no attenuation, this is what OpenGL's
 // fixed-function lighting computes: the colour is clamped to [0, 1] per vertex as there.
+// -D SK_SELECT_AT_RUNTIME keeps every model and the selector uniforms (models.glsl), the
+// per-vertex counterpart of the uber-program.
+#ifndef SK_SELECT_AT_RUNTIME
 #ifndef SK_DIFFUSE
 #define SK_DIFFUSE SK_DIFFUSE_LAMBERT
 #endif
 #ifndef SK_SPECULAR
 #define SK_SPECULAR SK_SPECULAR_BLINN_PHONG
+#endif
 #endif
 #include "../include/lighting.glsl"
 

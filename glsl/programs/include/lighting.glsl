@@ -5,18 +5,8 @@
 #ifndef SK_PROGRAM_LIGHTING_GLSL
 #define SK_PROGRAM_LIGHTING_GLSL
 
+#include "light_vector.glsl"
 #include "models.glsl"
-
-#ifndef SK_NUM_LIGHTS
-#define SK_NUM_LIGHTS 1
-#endif
-
-// Direction from the surface point at eye-space position P to light i.
-vec3 sk_program_light_vector(int i, vec3 P) {
-  vec4 lp = SK_LIGHT_SOURCE(i).position;
-  // w = 0: a directional light (the fixed pipeline's convention); else a point light.
-  return lp.w == 0.0 ? lp.xyz : lp.xyz - P;
-}
 
 // The ambient term: the light model's and each light's (as the fixed pipeline adds them).
 vec3 sk_program_ambient() {

@@ -12,7 +12,8 @@
 // (Ashikhmin-Shirley), sk_F0 (Fresnel F0; < 0 means "use M_s" as the notes do).
 // Formulations (docs/scenes.md): SK_OREN_NAYAR_FORM = SK_FORM_EXACT (sk_oren_nayar) |
 // SK_FORM_FAST (sk_oren_nayar_fast) | SK_FORM_QUALITATIVE | SK_FORM_PAPER; SK_WARD_FORM =
-// SK_FORM_EXACT (sk_ward) | SK_FORM_FAST (sk_ward_fast). Baked parameters: -D
+// SK_FORM_EXACT (sk_ward) | SK_FORM_FAST (sk_ward_fast); SK_FRESNEL_FORM = SK_FORM_EXACT
+// (sk_schlick, (1 - x)^5 by multiplication) | SK_FORM_POW (sk_schlick_pow). Baked parameters: -D
 // SK_CONST_ROUGHNESS=0.3 (SK_CONST_F0, SK_CONST_NU, SK_CONST_NV) make the parameter a
 // constant instead of a uniform.
 #ifndef SK_PROGRAM_MODELS_GLSL
@@ -23,6 +24,7 @@
 #define SK_FORM_FAST 1
 #define SK_FORM_QUALITATIVE 2
 #define SK_FORM_PAPER 3
+#define SK_FORM_POW 4
 #ifndef SK_OREN_NAYAR_FORM
 #define SK_OREN_NAYAR_FORM SK_FORM_EXACT
 #endif
@@ -42,6 +44,10 @@
 #define sk_program_ward sk_ward_fast
 #else
 #define sk_program_ward sk_ward
+#endif
+// Read by shadekit/fresnel.glsl, which the modules below include.
+#if defined(SK_FRESNEL_FORM) && SK_FRESNEL_FORM == SK_FORM_POW
+#define SK_FRESNEL_FN sk_schlick_pow
 #endif
 
 // Which modules this program can call: all of them for the uber-program, one each when fixed.

@@ -7,7 +7,9 @@ SK_VARYING vec3 v_normal;
 #ifndef SK_PROGRAM_NO_VIEW
 SK_VARYING vec3 v_view;
 #endif
+#ifndef SK_PROGRAM_NO_LIGHT_VARYINGS
 SK_VARYING vec3 v_light[SK_NUM_LIGHTS];
+#endif
 
 void main() {
   // Interpolated unit vectors are not unit (lecture): normalize again. A zero normal (a
@@ -20,7 +22,12 @@ void main() {
 #endif
   vec3 color = sk_program_ambient();
   for (int i = 0; i < SK_NUM_LIGHTS; ++i) {
+#ifdef SK_PROGRAM_NO_LIGHT_VARYINGS
+    // Directional lights only: L does not vary over the surface.
+    vec3 L = sk_safe_normalize(sk_program_light_vector(i, vec3(0.0)), N);
+#else
     vec3 L = sk_safe_normalize(v_light[i], N);
+#endif
     color += sk_program_light(i, N, L, V);
   }
   SK_FRAG_COLOR = vec4(color, SK_FRONT_MATERIAL.diffuse.a);

@@ -2,16 +2,15 @@
 // light and the view vector go to the fragment stage (lecture: "Toon Shading", vectors in
 // window coordinates with the viewer at the origin).
 #include "../include/model_ids.glsl"
-
-#ifndef SK_NUM_LIGHTS
-#define SK_NUM_LIGHTS 1
-#endif
+#include "../include/light_vector.glsl"
 
 SK_VARYING vec3 v_normal;
 #ifndef SK_PROGRAM_NO_VIEW
 SK_VARYING vec3 v_view;
 #endif
+#ifndef SK_PROGRAM_NO_LIGHT_VARYINGS
 SK_VARYING vec3 v_light[SK_NUM_LIGHTS];
+#endif
 
 void main() {
   vec4 eye = SK_MODELVIEW_MATRIX * SK_VERTEX;
@@ -19,9 +18,8 @@ void main() {
 #ifndef SK_PROGRAM_NO_VIEW
   v_view = -eye.xyz;  // the viewer sits at the origin of eye space
 #endif
-  for (int i = 0; i < SK_NUM_LIGHTS; ++i) {
-    vec4 lp = SK_LIGHT_SOURCE(i).position;
-    v_light[i] = lp.w == 0.0 ? lp.xyz : lp.xyz - eye.xyz;
-  }
+#ifndef SK_PROGRAM_NO_LIGHT_VARYINGS
+  for (int i = 0; i < SK_NUM_LIGHTS; ++i) v_light[i] = sk_program_light_vector(i, eye.xyz);
+#endif
   gl_Position = SK_FTRANSFORM();
 }
