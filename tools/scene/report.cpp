@@ -58,7 +58,8 @@ std::string report_table(const SceneBuild& b) {
   };
   s += line(head);
   for (const auto& r : rs) s += line(r);
-  s += fmt::format("(cells: specialized / {} for the same material; ns/pixel on a lit sphere, target 450)\n",
+  s += fmt::format("(cells: specialized / {} for the same material; ns/pixel: a lit sphere drawn with the first "
+                   "core target's shaders)\n",
                    twin(b));
   return s;
 }
@@ -82,8 +83,9 @@ std::string report_markdown(const SceneBuild& b) {
   for (const auto& r : rows(b))
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.program, r.materials, r.target, r.bytes,
                      r.uniforms, r.spirv, r.nir, r.nsp);
-  s += "\nns/pixel: median of timed frames of a 256x256 lit sphere / covered pixels, llvmpipe (OSMesa), "
-       "target 450; cached in .shadekit-cache/figures.json. SPIR-V: instructions of both stages' modules (core "
+  s += "\nns/pixel: median of 7 timed frames (after 4 warm-up frames) of a 256x256 lit sphere / covered pixels, "
+       "llvmpipe (OSMesa, GL 4.5 core), drawn with each program's first core target's shaders; cached in "
+       ".shadekit-cache/figures.json. SPIR-V: instructions of both stages' modules (core "
        "targets). Mesa NIR: instructions of both stages as Mesa hands them to the driver (ST_DEBUG=nir), \"-\" "
        "where Mesa did not validate (--no-mesa, targets above 4.50).\n";
   return s;
