@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "common/huge_pages.h"
 #include "generate/variant.h"
 
 namespace sk {
@@ -138,8 +139,8 @@ bool make_eval_jobs(const EvalSpec& s, std::vector<GpuJob>* jobs, std::vector<Di
   const int textures = std::max(1, (comps + 3) / 4);
   const int w = std::min(std::max(s.cases, 1), kMaxWidth);
   const int h = std::max(1, (s.cases + w - 1) / w);
-  std::vector<std::vector<float>> tex(static_cast<std::size_t>(textures),
-                                      std::vector<float>(static_cast<std::size_t>(w) * h * 4, 0.0f));
+  std::vector<std::vector<float>> tex(static_cast<std::size_t>(textures));
+  for (auto& t : tex) assign_huge(t, static_cast<std::size_t>(w) * h * 4, 0.0f);
   for (int c = 0; c < s.cases; ++c)
     for (int k = 0; k < comps; ++k)
       tex[static_cast<std::size_t>(k / 4)][static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(k % 4)] =
@@ -164,7 +165,7 @@ bool make_eval_jobs(const EvalSpec& s, std::vector<GpuJob>* jobs, std::vector<Di
 bool collect_eval_results(const EvalSpec& s, const std::vector<GpuJob>& jobs, std::size_t first,
                           std::vector<float>* out, std::string* error) {
   const int rc = result_components(s.fn);
-  out->assign(static_cast<std::size_t>(s.cases) * rc, 0.0f);
+  assign_huge(*out, static_cast<std::size_t>(s.cases) * rc, 0.0f);
   for (int pass = 0; pass < jobs_needed(s.fn); ++pass) {
     const GpuJob& j = jobs[first + static_cast<std::size_t>(pass)];
     if (!j.ok) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 
+#include "common/huge_pages.h"
 #include "common/source_file.h"
 #include "reference/registry.h"
 #include "run/csv_io.h"
@@ -84,6 +85,7 @@ void compare(Plan& p, const FunctionSig& fn, const std::vector<float>& gpu,
   const int rc = result_components(fn);
   const int comps = fn.input_components();
   std::vector<double> rels;
+  reserve_huge(rels, static_cast<std::size_t>(p.spec.cases) * static_cast<std::size_t>(rc));
   std::vector<Worst> worst;
   std::vector<int> failing;
   auto has_prop = [&](const char* prop) { return std::find(t.properties.begin(), t.properties.end(), prop) != t.properties.end(); };
@@ -302,7 +304,8 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
     }
     const FunctionSig& fn = p->spec.fn;
     const int rc = result_components(fn);
-    std::vector<double> want(gpu.size(), 0.0);
+    std::vector<double> want;
+    assign_huge(want, gpu.size(), 0.0);
     const FunctionTest& t = *p->test;
     if (t.oracle == "reference") {
       const ref::RefFunction* rf = ref::find_reference(fn.name);

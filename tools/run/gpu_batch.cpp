@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common/huge_pages.h"
 #include "common/watched_child.h"
 #include "gl/framebuffer.h"
 #include "gl/program.h"
@@ -215,9 +216,11 @@ GpuRunResult run_gpu_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
     for (std::size_t i = 0; i < jobs.size(); ++i) take(jobs[i], s.slots[i]);
   r.renderer = s.header->renderer;
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (jobs[i].ok)
+    if (jobs[i].ok) {
+      reserve_huge(jobs[i].output, static_cast<std::size_t>(jobs[i].width) * jobs[i].height * 4);
       jobs[i].output.assign(s.floats + s.offsets[i],
                             s.floats + s.offsets[i] + static_cast<std::size_t>(jobs[i].width) * jobs[i].height * 4);
+    }
   return r;
 }
 

@@ -8,6 +8,8 @@
 #include <map>
 #include <random>
 
+#include "common/huge_pages.h"
+
 namespace sk {
 
 namespace {
@@ -80,7 +82,7 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
 
   if (!t.cases.empty()) {  // explicit cases
     *cases = static_cast<int>(t.cases.size());
-    out->assign(static_cast<std::size_t>(*cases) * comps, 0.0f);
+    assign_huge(*out, static_cast<std::size_t>(*cases) * comps, 0.0f);
     for (int c = 0; c < *cases; ++c) {
       int k = 0;
       for (const ParamSig* p : params) {
@@ -126,7 +128,7 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
     return false;
   }
   *cases = static_cast<int>(total);
-  out->assign(static_cast<std::size_t>(total) * comps, 0.0f);
+  assign_huge(*out, static_cast<std::size_t>(total) * comps, 0.0f);
   std::mt19937_64 rng(t.seed);
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> unit01;
