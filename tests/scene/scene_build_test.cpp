@@ -260,11 +260,44 @@ TEST(sceneBuild, LightKindsAreFixedAtCompileTime) {
       if (!std::string(c.define).empty()) {
         EXPECT_NE(vert.find(std::string("#define SK_LIGHT_KIND ") + c.define), std::string::npos);
       }
-      // Directional lights only: L is uniform over the surface, no per-light varyings.
-      bool varyings = frag.find("v_light") != std::string::npos;
-      EXPECT_EQ(varyings, std::string(c.define) != "SK_LIGHTS_DIRECTIONAL");
+      // Directional lights only: L is uniform over the surface, no per-light varyings
+      // (glslang reflection of the fragment stage; the uber-program keeps them).
+      auto names = [](const std::vector<UniformInfo>& v) {
+        std::set<std::string> s;
+        for (const auto& x : v) s.insert(x.name.substr(0, x.name.find('[')));
+        return s;
+      };
+      std::set<std::string> mine = names(p.varyings), uber = names(p.uber_varyings);
+      EXPECT_EQ(mine.count("v_light"), std::string(c.define) == "SK_LIGHTS_DIRECTIONAL" ? 0u : 1u);
+      EXPECT_EQ(uber.count("v_light"), 1u);
+      EXPECT_EQ(mine.count("v_normal"), 1u);
+      EXPECT_EQ(mine.count("v_view"), 1u);  // every material here reads V
     }
   }
+}
+
+TEST(sceneBuild, UnusedVaryingsAreGone) {
+  const char* text = R"([scene]
+targets = ["120", "450", "100es"]
+[[light]]
+direction = [0.4, 0.6, 1.0]
+[[material]]
+name = "flat"
+diffuse = "lambert"
+)";
+  SceneBuild b = build_scene(scene_file("flat.toml", text), options(fs::temp_directory_path() / "sk-scene-flat"));
+  ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
+  ASSERT_EQ(b.programs.size(), 3u);
+  for (const auto& p : b.programs) {
+    SCOPED_TRACE(p.build.target.name());
+    // Lambert under one directional light reads neither V nor a per-light vector.
+    ASSERT_EQ(p.varyings.size(), 1u);
+    EXPECT_EQ(p.varyings[0].name, "v_normal");
+    EXPECT_EQ(p.varyings[0].type, "vec3");
+    EXPECT_GE(p.uber_varyings.size(), 3u);  // v_normal, v_view, v_light
+  }
+  EXPECT_NE(scene_manifest_json(b).find("\"varyings\": [\n        {\n          \"name\": \"v_normal\""), std::string::npos)
+      << scene_manifest_json(b);
 }
 
 TEST(sceneBuild, PerVertexProgramsAreComparedWithTheGouraudProgram) {

@@ -44,6 +44,27 @@ std::string gl_type_name(int t) {
 
 }  // namespace
 
+std::vector<UniformInfo> reflect_varyings(const Target& t, const Variant& fragment) {
+  glslang_init();
+  // The fragment stage alone: its pipeline inputs are the varyings it reads.
+  glslang::TShader sh(EShLangFragment);
+  const char* src = fragment.text_plain.c_str();
+  sh.setStrings(&src, 1);
+  glslang::TProgram program;
+  if (!sh.parse(GetDefaultResources(), t.es ? 100 : 110, false, EShMsgDefault)) return {};
+  program.addShader(&sh);
+  // IntermediateIO: the stages present (here the fragment one) bound the pipeline, not vertex..fragment.
+  if (!program.link(EShMsgDefault) || !program.buildReflection(EShReflectionIntermediateIO)) return {};
+  std::vector<UniformInfo> out;
+  for (int i = 0; i < program.getNumPipeInputs(); ++i) {
+    const auto& v = program.getPipeInput(i);
+    if (v.name.rfind("gl_", 0) == 0) continue;  // built-ins (gl_FragCoord, ...)
+    out.push_back({v.name, gl_type_name(v.glDefineType)});
+  }
+  std::sort(out.begin(), out.end(), [](const UniformInfo& a, const UniformInfo& b) { return a.name < b.name; });
+  return out;
+}
+
 std::vector<UniformInfo> reflect_uniforms(const Target& t, const std::vector<Variant>& stages) {
   glslang_init();
   std::vector<std::unique_ptr<glslang::TShader>> shaders;

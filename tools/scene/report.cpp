@@ -134,6 +134,9 @@ std::string scene_manifest_json(const SceneBuild& b) {
     auto us = nlohmann::ordered_json::array();
     for (const auto& u : p.uniforms) us.push_back({{"name", u.name}, {"type", u.type}});
     pj["uniforms"] = us;
+    auto vs = nlohmann::ordered_json::array();
+    for (const auto& v : p.varyings) vs.push_back({{"name", v.name}, {"type", v.type}});
+    pj["varyings"] = vs;
     progs.push_back(pj);
   }
   j["programs"] = progs;

@@ -199,6 +199,7 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
       bool spirv = !t.es && t.version >= 330;
       validate_program(sp.build, spirv, o.mesa, &b.diags);
       sp.uniforms = reflect_uniforms(t, sp.build.stages);
+      sp.varyings = reflect_varyings(t, sp.build.stages[1]);
       sp.fig = static_figures(sp.build, sp.uniforms.size());
       ProgramBuild ub;
       ub.program = b.scene.per_vertex ? "gouraud" : "uber";
@@ -206,6 +207,7 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
       if (!make_stages(o, b.scene, t, uber_defines(b.scene), b.scene.per_vertex, &ub, &b.diags)) return b;
       validate_program(ub, spirv, o.mesa, &b.diags);
       uber_u.push_back(reflect_uniforms(t, ub.stages));
+      sp.uber_varyings = reflect_varyings(t, ub.stages[1]);
       sp.uber = static_figures(ub, uber_u.back().size());
       ubers.push_back(std::move(ub));
       sp.build.milliseconds =

@@ -30,6 +30,7 @@ struct SceneProgramBuild {
   std::size_t plan_index = 0;
   ProgramBuild build;                // stages, checks, SPIR-V for this target
   std::vector<UniformInfo> uniforms; // active, sorted by name
+  std::vector<UniformInfo> varyings, uber_varyings;  // read by the fragment stage, sorted by name
   ProgramFigures fig, uber;          // this program, the uber-program for the same material
 };
 
@@ -70,5 +71,8 @@ long spirv_instruction_count(const std::vector<std::uint32_t>& words);
 
 // The active uniforms of a linked program with their GLSL types (glslang reflection).
 std::vector<UniformInfo> reflect_uniforms(const Target& t, const std::vector<Variant>& stages);
+
+// The varyings a fragment stage reads (glslang reflection of the stage alone), built-ins left out.
+std::vector<UniformInfo> reflect_varyings(const Target& t, const Variant& fragment);
 
 }  // namespace sk
