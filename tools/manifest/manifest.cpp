@@ -9,7 +9,7 @@
 #include <toml++/toml.h>
 
 #include "common/source_file.h"
-#include "common/toml_keys.h"
+#include "common/toml_input.h"
 
 namespace sk {
 namespace fs = std::filesystem;
@@ -87,7 +87,7 @@ class Loader {
       if (v.is_string()) d.second = v.as_string()->get();
       else if (v.is_integer()) d.second = std::to_string(v.as_integer()->get());
       else if (v.is_floating_point()) d.second = fmt::format("{}", v.as_floating_point()->get());
-      else if (v.is_boolean()) d.second = v.as_boolean()->get() ? "1" : "0";
+      else if (v.is_boolean()) d.second = std::to_string(v.as_boolean()->get() ? 1 : 0);
       else fail(v, fmt::format("define '{}' must be a string, number or boolean", k.str()));
       out.push_back(d);
     }
@@ -199,21 +199,7 @@ Manifest load_manifest(const fs::path& path) {
   m.path = fs::absolute(path, ec).lexically_normal();
   m.root = m.path.parent_path();
   m.display = display_path(m.path);
-  Diagnostic err;
-  auto src = read_source(m.path, &err);
-  if (!src) {
-    err.origin = "manifest";
-    throw InputError{err};
-  }
-  toml::table root;
-  try {
-    root = toml::parse(src->text, m.path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError{{m.display, static_cast<int>(e.source().begin.line),
-                      static_cast<int>(e.source().begin.column), Severity::Error,
-                      std::string(e.description()), "manifest"}};
-  }
-  Loader(&m).load(root);
+  Loader(&m).load(read_toml_file(m.path, m.display, "manifest"));
   return m;
 }
 

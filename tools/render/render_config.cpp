@@ -9,7 +9,7 @@
 
 #include "common/diagnostic.h"
 #include "common/source_file.h"
-#include "common/toml_keys.h"
+#include "common/toml_input.h"
 
 namespace sk {
 
@@ -142,18 +142,9 @@ class ConfigReader {
 }  // namespace
 
 RenderSettings load_render_config(const std::filesystem::path& path) {
-  Diagnostic err;
-  auto src = read_source(path, &err);
-  if (!src) throw InputError{err};
-  toml::table root;
-  try {
-    root = toml::parse(src->text, path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError{{src->display, static_cast<int>(e.source().begin.line),
-                      static_cast<int>(e.source().begin.column), Severity::Error,
-                      std::string(e.description()), "render"}};
-  }
-  return ConfigReader(src->display).read(root);
+  std::error_code ec;
+  std::string display = display_path(std::filesystem::absolute(path, ec).lexically_normal());  // as read_source
+  return ConfigReader(display).read(read_toml_file(path, display, "render"));
 }
 
 void merge_settings(RenderSettings& b, const RenderSettings& o) {

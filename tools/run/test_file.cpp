@@ -6,6 +6,7 @@
 
 #include "common/diagnostic.h"
 #include "common/source_file.h"
+#include "common/toml_input.h"
 
 namespace sk {
 namespace fs = std::filesystem;
@@ -168,18 +169,7 @@ TestFile load_test_file(const fs::path& path) {
   TestFile f;
   f.path = fs::absolute(path).lexically_normal();
   f.display = display_path(f.path);
-  Diagnostic err;
-  auto src = read_source(f.path, &err);
-  if (!src) throw InputError{err};
-  toml::table root;
-  try {
-    root = toml::parse(src->text, f.path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError{{f.display, static_cast<int>(e.source().begin.line),
-                      static_cast<int>(e.source().begin.column), Severity::Error,
-                      std::string(e.description()), "test"}};
-  }
-  Loader(&f).load(root);
+  Loader(&f).load(read_toml_file(f.path, f.display, "test"));
   return f;
 }
 

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "common/source_file.h"
+#include "common/toml_input.h"
 
 namespace sk {
 namespace fs = std::filesystem;
@@ -81,16 +82,7 @@ class SceneLoader {
   [[noreturn]] void fail(const toml::node& n, std::string msg) { fail(n.source(), std::move(msg)); }
 
   void only_keys(const toml::table& t, const std::vector<std::string>& keys, const char* where) {
-    for (auto&& [k, v] : t) {
-      bool known = false;
-      for (const auto& key : keys) known = known || k.str() == key;
-      if (!known) {
-        std::string list;
-        for (const auto& key : keys) list += (list.empty() ? "" : ", ") + key;
-        fail(k.source().begin.line ? k.source() : v.source(),
-             fmt::format("unknown key '{}' in {} (known: {})", k.str(), where, list));
-      }
-    }
+    if (auto unknown = find_unknown_key(t, keys, where)) fail(unknown->at, std::move(unknown->message));
   }
 
   std::string str(const toml::table& t, const char* key, const char* where, const char* def) {
@@ -259,21 +251,7 @@ Scene load_scene(const fs::path& path) {
   std::error_code ec;
   s.path = fs::absolute(path, ec).lexically_normal();
   s.display = display_path(s.path);
-  Diagnostic err;
-  auto src = read_source(s.path, &err);
-  if (!src) {
-    err.origin = "scene";
-    throw InputError{err};
-  }
-  toml::table root;
-  try {
-    root = toml::parse(src->text, s.path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError{{s.display, static_cast<int>(e.source().begin.line),
-                      static_cast<int>(e.source().begin.column), Severity::Error,
-                      std::string(e.description()), "scene"}};
-  }
-  SceneLoader(&s).load(root);
+  SceneLoader(&s).load(read_toml_file(s.path, s.display, "scene"));
   return s;
 }
 
