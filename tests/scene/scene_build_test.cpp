@@ -127,18 +127,7 @@ void expect_renders_like_the_program_with_every_model(const char* scene_text, co
       const SceneMaterial* m = nullptr;
       for (const auto& mm : b.scene.materials)
         if (b.plan.program_of.at(mm.name) == p.plan_index) m = &mm;
-      ShadingState base;
-      base.lights.clear();
-      for (const auto& l : b.scene.lights) {
-        LightState ls;
-        ls.diffuse = ls.specular = {l.color[0], l.color[1], l.color[2], 1};
-        ls.position = {l.position[0], l.position[1], l.position[2], l.point ? 1.0f : 0.0f};
-        base.lights.push_back(ls);
-      }
-      base.material.specular = {0.5f, 0.5f, 0.5f, 1};
-      base.modelview = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3.2f));
-      base.projection = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 10.0f);
-      ShadingState ss = base, su = base;
+      ShadingState ss = scene_state(b.scene), su = ss;
       set_material_uniforms(*m, p.uniforms, &ss);
       ProgramBuild ub;
       const char* dir = b.scene.per_vertex ? "glsl/programs/gouraud/gouraud" : "glsl/programs/uber/uber";

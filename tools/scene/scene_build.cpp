@@ -56,6 +56,8 @@ ProgramFigures static_figures(const ProgramBuild& pb, std::size_t uniforms) {
   return f;
 }
 
+}  // namespace
+
 ShadingState scene_state(const Scene& sc) {
   ShadingState s;
   s.lights.clear();
@@ -72,7 +74,6 @@ ShadingState scene_state(const Scene& sc) {
   return s;
 }
 
-}  // namespace
 
 void set_material_uniforms(const SceneMaterial& m, const std::vector<UniformInfo>& active, ShadingState* s) {
   auto has = [&](const std::string& n) {

@@ -62,6 +62,10 @@ SceneBuild build_scene(const std::filesystem::path& scene_file, const SceneBuild
 // Writes every output atomically (nothing when the build has errors).
 bool write_scene(const SceneBuild& b, const std::filesystem::path& out, std::string* err);
 
+// The scene's lights (w = 0 directional, 1 point; a little ambient) and a camera 3.2 units from
+// a unit sphere at the origin: the state the program timings and render tests draw with.
+ShadingState scene_state(const Scene& scene);
+
 // Sets the material's parameter uniforms (mid-range values) and, for the uber-program, the
 // selectors, on `s` - only those in `active`.
 void set_material_uniforms(const SceneMaterial& m, const std::vector<UniformInfo>& active, ShadingState* s);
