@@ -96,8 +96,17 @@ void set_material_uniforms(const SceneMaterial& m, const std::vector<UniformInfo
 namespace {
 
 // ns/pixel of every program (and its uber twin) on one core target, cached by shader text.
-void measure_programs(SceneBuild& b, FiguresCache& cache,
-                      const std::vector<ProgramBuild>& ubers, const std::vector<std::vector<UniformInfo>>& uber_u) {
+// The program with every model for one target (the uber-program, or Gouraud with every model):
+// what each specialized program of that target is compared with. Built once per target.
+struct Twin {
+  ProgramBuild build;
+  std::vector<UniformInfo> uniforms, varyings;
+  ProgramFigures fig;
+};
+
+// twin_of[i]: the index in `twins` of b.programs[i]'s target.
+void measure_programs(SceneBuild& b, FiguresCache& cache, const std::vector<Twin>& twins,
+                      const std::vector<std::size_t>& twin_of) {
   std::vector<TimedDraw> draws;
   std::vector<std::pair<ProgramFigures*, std::string>> slots;
   std::vector<bool> done(b.plan.programs.size(), false);
@@ -114,7 +123,8 @@ void measure_programs(SceneBuild& b, FiguresCache& cache,
       const std::vector<UniformInfo>* u;
       ProgramFigures* fig;
     };
-    for (Side side : {Side{&p.build, &p.uniforms, &p.fig}, Side{&ubers[i], &uber_u[i], &p.uber}}) {
+    const Twin& tw = twins[twin_of[i]];
+    for (Side side : {Side{&p.build, &p.uniforms, &p.fig}, Side{&tw.build, &tw.uniforms, &p.uber}}) {
       std::string key = fmt::format("draw|{}|{}|{:016x}", t.name(), m->name,
                                     hash_text(side.pb->stages[0].text + side.pb->stages[1].text));
       if (const Figures* f = cache.find(key)) {
@@ -186,11 +196,23 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
   b.cache_hits = cache.hits;
   b.cache_misses = cache.misses;
   b.plan = plan_scene(b.scene, choices, o.bake_constants);
-  std::vector<ProgramBuild> ubers;
-  std::vector<std::vector<UniformInfo>> uber_u;
+  std::vector<Twin> twins;
+  for (const Target& t : b.scene.targets) {
+    Twin tw;
+    tw.build.program = b.scene.per_vertex ? "gouraud" : "uber";
+    tw.build.target = t;
+    if (!make_stages(o, b.scene, t, uber_defines(b.scene), b.scene.per_vertex, &tw.build, &b.diags)) return b;
+    validate_program(tw.build, !t.es && t.version >= 330, o.mesa, &b.diags);
+    tw.uniforms = reflect_uniforms(t, tw.build.stages);
+    tw.varyings = reflect_varyings(t, tw.build.stages[1]);
+    tw.fig = static_figures(tw.build, tw.uniforms.size());
+    twins.push_back(std::move(tw));
+  }
+  std::vector<std::size_t> twin_of;
   for (std::size_t pi = 0; pi < b.plan.programs.size(); ++pi) {
     const PlannedProgram& pp = b.plan.programs[pi];
-    for (const Target& t : b.scene.targets) {
+    for (std::size_t ti = 0; ti < b.scene.targets.size(); ++ti) {
+      const Target& t = b.scene.targets[ti];
       auto t0 = std::chrono::steady_clock::now();
       SceneProgramBuild sp;
       sp.plan_index = pi;
@@ -202,22 +224,16 @@ SceneBuild build_scene(const fs::path& scene_file, const SceneBuildOptions& o) {
       sp.uniforms = reflect_uniforms(t, sp.build.stages);
       sp.varyings = reflect_varyings(t, sp.build.stages[1]);
       sp.fig = static_figures(sp.build, sp.uniforms.size());
-      ProgramBuild ub;
-      ub.program = b.scene.per_vertex ? "gouraud" : "uber";
-      ub.target = t;
-      if (!make_stages(o, b.scene, t, uber_defines(b.scene), b.scene.per_vertex, &ub, &b.diags)) return b;
-      validate_program(ub, spirv, o.mesa, &b.diags);
-      uber_u.push_back(reflect_uniforms(t, ub.stages));
-      sp.uber_varyings = reflect_varyings(t, ub.stages[1]);
-      sp.uber = static_figures(ub, uber_u.back().size());
-      ubers.push_back(std::move(ub));
+      sp.uber = twins[ti].fig;
+      sp.uber_varyings = twins[ti].varyings;
+      twin_of.push_back(ti);
       sp.build.milliseconds =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       b.programs.push_back(std::move(sp));
     }
   }
   if (!b.ok()) return b;
-  if (o.measure_programs) measure_programs(b, cache, ubers, uber_u);
+  if (o.measure_programs) measure_programs(b, cache, twins, twin_of);
   b.cache_json = cache.to_json();
   return b;
 }
