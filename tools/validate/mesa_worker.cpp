@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string_view>
 
 #include "gl/context.h"
@@ -134,7 +135,9 @@ MesaRaw MesaWorker::compile(const Target& t, const std::vector<MesaStage>& stage
   out.renderer = ctx->renderer();
   gl::BuildResult r;
   {
-    StderrCapture capture;
+    // Mesa prints the NIR to stderr only with ST_DEBUG=nir: caught only then.
+    std::optional<StderrCapture> capture;
+    if (count_nir_) capture.emplace();
     if (stages.size() == 1) {
       r = compile_one(ctx->gl(), stages[0]);
     } else {
@@ -142,9 +145,9 @@ MesaRaw MesaWorker::compile(const Target& t, const std::vector<MesaStage>& stage
       for (const auto& st : stages) src.push_back({gl_stage(st.stage), st.text});
       r = gl::build_program(ctx->gl(), src, false);
     }
-    std::string printed = capture.text();
     // The NIR is printed when the program links; a lone stage or a failed build has none.
-    if (count_nir_ && r.ok && stages.size() > 1)
+    std::string printed = capture ? capture->text() : std::string();
+    if (r.ok && stages.size() > 1)
       for (const NirShaderCount& c : count_nir_instructions(printed))
         for (std::size_t i = 0; i < stages.size(); ++i)
           if (c.stage == (stages[i].stage == Stage::Vertex ? "VERTEX" : "FRAGMENT"))
