@@ -26,8 +26,8 @@ void main() {
 #endif
   vec3 color = sk_program_ambient();
   for (int i = 0; i < SK_NUM_LIGHTS; ++i) {
-    vec3 L = sk_safe_normalize(sk_program_light_vector(i, eye.xyz), N);
-    color += sk_program_light(i, N, L, V);
+    vec3 L = sk_safe_normalize(sk_program_light_vector(SK_LIGHT_SOURCE(i).position, eye.xyz), N);
+    color += sk_program_light(SK_LIGHT_SOURCE(i).diffuse.rgb, SK_LIGHT_SOURCE(i).specular.rgb, N, L, V);
   }
   v_color = vec4(clamp(color, 0.0, 1.0), SK_FRONT_MATERIAL.diffuse.a);
   gl_Position = SK_FTRANSFORM();

@@ -22,9 +22,11 @@
 #define SK_NUM_LIGHTS 1
 #endif
 
-// Direction (not normalized) from the surface point at eye-space position P to light i.
-vec3 sk_program_light_vector(int i, vec3 P) {
-  vec4 lp = SK_LIGHT_SOURCE(i).position;
+// Direction (not normalized) from the surface point at eye-space position P to the light at
+// lp (its eye-space position, SK_LIGHT_SOURCE(i).position). It takes the position, not the
+// index i: the fragment stage calls it too, and there GLSL ES 1.00 (Appendix A.5) allows only
+// loop indices and constants as indices into the light array.
+vec3 sk_program_light_vector(vec4 lp, vec3 P) {
 #if SK_LIGHT_KIND == SK_LIGHTS_DIRECTIONAL
   return lp.xyz;
 #elif SK_LIGHT_KIND == SK_LIGHTS_POINT

@@ -16,9 +16,11 @@ vec3 sk_program_ambient() {
   return a;
 }
 
-// One light's contribution for unit N, L, V.
-vec3 sk_program_light(int i, vec3 N, vec3 L, vec3 V) {
-  vec3 Md = SK_LIGHT_SOURCE(i).diffuse.rgb, Ms = SK_LIGHT_SOURCE(i).specular.rgb;
+// One light's contribution for unit N, L, V; Md and Ms are the light's diffuse and specular
+// colours. The caller reads them inside its light loop: a fragment shader may index the light
+// array only with a loop index or a constant (GLSL ES 1.00, Appendix A.5), never with a
+// function parameter, and WebGL 1 holds ES 1.00 shaders to that.
+vec3 sk_program_light(vec3 Md, vec3 Ms, vec3 N, vec3 L, vec3 V) {
   float d = sk_program_diffuse(N, L, V, Ms);
   float s = sk_program_specular(N, L, V, Ms, SK_FRONT_MATERIAL.shininess);
   return Md * SK_FRONT_MATERIAL.diffuse.rgb * d + Ms * SK_FRONT_MATERIAL.specular.rgb * s;

@@ -24,11 +24,12 @@ void main() {
   for (int i = 0; i < SK_NUM_LIGHTS; ++i) {
 #ifdef SK_PROGRAM_NO_LIGHT_VARYINGS
     // Directional lights only: L does not vary over the surface.
-    vec3 L = sk_safe_normalize(sk_program_light_vector(i, vec3(0.0)), N);
+    vec3 L = sk_safe_normalize(sk_program_light_vector(SK_LIGHT_SOURCE(i).position, vec3(0.0)), N);
 #else
     vec3 L = sk_safe_normalize(v_light[i], N);
 #endif
-    color += sk_program_light(i, N, L, V);
+    // The light is indexed here, by the loop index (GLSL ES 1.00 Appendix A.5).
+    color += sk_program_light(SK_LIGHT_SOURCE(i).diffuse.rgb, SK_LIGHT_SOURCE(i).specular.rgb, N, L, V);
   }
   SK_FRAG_COLOR = vec4(color, SK_FRONT_MATERIAL.diffuse.a);
 }

@@ -19,7 +19,7 @@ void main() {
   v_view = -eye.xyz;  // the viewer sits at the origin of eye space
 #endif
 #ifndef SK_PROGRAM_NO_LIGHT_VARYINGS
-  for (int i = 0; i < SK_NUM_LIGHTS; ++i) v_light[i] = sk_program_light_vector(i, eye.xyz);
+  for (int i = 0; i < SK_NUM_LIGHTS; ++i) v_light[i] = sk_program_light_vector(SK_LIGHT_SOURCE(i).position, eye.xyz);
 #endif
   gl_Position = SK_FTRANSFORM();
 }
