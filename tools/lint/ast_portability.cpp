@@ -1,6 +1,6 @@
-// Portability rules on glslang's AST: GLSL ES 1.00 loop restrictions (Appendix A, which WebGL
-// enforces), integer operations that legacy targets lack, implicit int-to-float conversions,
-// and names reserved in other GLSL versions.
+// Portability rules on glslang's AST: integer operations that legacy targets lack, implicit
+// int-to-float conversions, and names reserved in other GLSL versions. The GLSL ES 1.00
+// Appendix A rules (loops, indexing) are in ast_es100.cpp.
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
@@ -31,83 +31,10 @@ const std::set<std::string>& reserved_words() {
   return w;
 }
 
-bool is_assignment(TOperator op) {
-  switch (op) {
-    case EOpAssign: case EOpAddAssign: case EOpSubAssign: case EOpMulAssign: case EOpDivAssign:
-    case EOpModAssign: case EOpAndAssign: case EOpInclusiveOrAssign: case EOpExclusiveOrAssign:
-    case EOpLeftShiftAssign: case EOpRightShiftAssign: case EOpVectorTimesScalarAssign:
-    case EOpVectorTimesMatrixAssign: case EOpMatrixTimesScalarAssign: case EOpMatrixTimesMatrixAssign:
-      return true;
-    default: return false;
-  }
-}
-
-TIntermSymbol* root_symbol(TIntermTyped* t) {
-  while (auto* b = t->getAsBinaryNode()) t = b->getLeft();
-  return t->getAsSymbolNode();
-}
-
-// Finds writes to one symbol inside a loop body.
-class WriteFinder : public TIntermTraverser {
- public:
-  explicit WriteFinder(long long id) : id_(id) {}
-  const TIntermNode* hit = nullptr;
-  bool visitBinary(TVisit, TIntermBinary* n) override {
-    if (is_assignment(n->getOp()))
-      if (auto* s = root_symbol(n->getLeft()); s && s->getId() == id_ && !hit) hit = n;
-    return true;
-  }
-  bool visitUnary(TVisit, TIntermUnary* n) override {
-    TOperator op = n->getOp();
-    if (op == EOpPreIncrement || op == EOpPostIncrement || op == EOpPreDecrement || op == EOpPostDecrement)
-      if (auto* s = root_symbol(n->getOperand()); s && s->getId() == id_ && !hit) hit = n;
-    return true;
-  }
-
- private:
-  long long id_;
-};
-
 class Portability : public TIntermTraverser {
  public:
   explicit Portability(const StageCtx& c) : TIntermTraverser(true, false, false), c_(c) {
-    const Target& t = c.v->target;
-    es100_ = t.es && t.version == 100;
-    modern_ = !t.legacy_keywords();
-  }
-
-  bool visitLoop(TVisit, TIntermLoop* n) override {
-    if (!es100_) return true;
-    if (!n->testFirst() || !n->getTerminal()) {
-      c_.report("es100-loop-form", n->getLoc(),
-                std::string(n->testFirst() ? "a while loop" : "a do-while loop") +
-                    " in a GLSL ES 1.00 variant: WebGL 1 accepts only for-loops with a constant bound");
-      return true;
-    }
-    auto* test = n->getTest() ? n->getTest()->getAsBinaryNode() : nullptr;
-    TIntermSymbol* index = nullptr;
-    if (test) {
-      TIntermTyped* L = test->getLeft();
-      TIntermTyped* R = test->getRight();
-      if (L->getAsSymbolNode() && R->getAsConstantUnion()) index = L->getAsSymbolNode();
-      else if (R->getAsSymbolNode() && L->getAsConstantUnion()) index = R->getAsSymbolNode();
-      else if (L->getAsSymbolNode() || R->getAsSymbolNode())
-        c_.report("es100-loop-bound", n->getTest()->getLoc(),
-                  "the loop condition does not compare the index with a constant expression "
-                  "(GLSL ES 1.00 Appendix A; WebGL 1 rejects it)");
-      else
-        c_.report("es100-loop-form", n->getTest()->getLoc(), "the loop condition is not 'index op constant'");
-    }
-    if (!index) return true;
-    if (n->getBody()) {
-      WriteFinder w(index->getId());
-      n->getBody()->traverse(&w);
-      if (w.hit)
-        c_.report("es100-loop-index-modified", w.hit->getLoc(),
-                  "loop index '" + std::string(index->getName().c_str()) +
-                      "' is modified in the loop body (GLSL ES 1.00 Appendix A; WebGL 1 rejects it)");
-    }
-    return true;
+    modern_ = !c.v->target.legacy_keywords();
   }
 
   bool visitBinary(TVisit, TIntermBinary* n) override {
@@ -197,7 +124,7 @@ class Portability : public TIntermTraverser {
                                             "line is also compiled for such a target"});
   }
   const StageCtx& c_;
-  bool es100_ = false, modern_ = false;
+  bool modern_ = false;
   std::set<long long> seen_;
 };
 

@@ -157,6 +157,7 @@ void lint_target(const std::vector<Variant>& stages, Sink* sink, std::vector<Fin
     text_rules(c);
     numeric_rules(c);
     portability_rules(c);
+    es100_rules(c);
     usage_rules(c);
   }
   if (!all_parsed) return;

@@ -69,6 +69,7 @@ std::vector<std::pair<int, std::string>> identifiers(const std::string& line, bo
 // Rule passes.
 void numeric_rules(const StageCtx& c);       // ast_numeric.cpp
 void portability_rules(const StageCtx& c);   // ast_portability.cpp
+void es100_rules(const StageCtx& c);         // ast_es100.cpp (GLSL ES 1.00 Appendix A)
 void usage_rules(const StageCtx& c);         // ast_usage.cpp (uninitialized, unused)
 void text_rules(const StageCtx& c);          // rules_text.cpp (deprecated, precision, hygiene)
 std::set<std::string> stage_inputs(glslang::TIntermediate* ast);

@@ -41,15 +41,16 @@ const std::vector<RuleInfo>& rules() {
       {"deprecated-builtin", Level::Error, "portability",
        "a deprecated built-in or keyword in a core/ES 3 variant (gl_FragColor, texture2D, varying, ...)",
        "use the SK_ macros (SK_FRAG_COLOR, SK_TEXTURE2D, SK_VARYING, SK_LIGHT_SOURCE)"},
-      {"es100-loop-bound", Level::Error, "portability",
-       "a GLSL ES 1.00 for-loop whose bound is not a constant expression (WebGL rejects it)",
-       "loop to a constant and break out early"},
-      {"es100-loop-index-modified", Level::Error, "portability",
-       "a GLSL ES 1.00 loop index assigned inside the loop body (WebGL rejects it)",
-       "copy the index into another variable"},
-      {"es100-loop-form", Level::Warning, "portability",
-       "a while/do-while loop or a for-loop without a simple index in a GLSL ES 1.00 variant",
-       "write for (int i = 0; i < N; ++i) with a constant N"},
+      {"es100-loop", Level::Error, "portability",
+       "a GLSL ES 1.00 loop outside Appendix A.4: a while/do-while loop, or a for loop not of the form "
+       "'for (int i = constant; i relop constant; i++ | i-- | i += constant | i -= constant)' with i "
+       "unchanged in the body (WebGL 1 rejects it)",
+       "loop over a constant range and break out early; copy the index before changing it"},
+      {"es100-index", Level::Error, "portability",
+       "a GLSL ES 1.00 index that is not a constant-index-expression (constants and loop indices, "
+       "Appendix A.5) into a uniform in a fragment shader, a varying, an attribute, a sampler array "
+       "or a temporary (WebGL 1 rejects it)",
+       "index with the loop index inside the loop, and pass the element (not its index) to functions"},
       {"missing-precision", Level::Error, "portability",
        "an ES fragment shader without a default float precision",
        "add 'precision mediump float;' (or highp) before the first declaration"},
