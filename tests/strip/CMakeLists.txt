@@ -1,0 +1,1 @@
+shadekit_gtest(strip_tests SOURCES strip_support.cpp strip_unit_test.cpp strip_programs_test.cpp strip_render_test.cpp strip_blocks_test.cpp LIBS shadekit_core)
