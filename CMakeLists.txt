@@ -20,6 +20,8 @@ endif()
 # glslang 12's config needs Threads found first.
 find_package(Threads REQUIRED)
 find_package(glslang 12 CONFIG REQUIRED)
+# SPIRV-Tools' validator checks the Vulkan SPIR-V in process (spirv-tools package).
+find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Only libOSMesa and libEGL are linked: every GL entry point is loaded through the
 # context's GetProcAddress (tools/gl/functions.*), so libOpenGL never shadows OSMesa.

@@ -133,9 +133,10 @@ void run_one(const gl::Context& ctx, const TimedDraw& d, const TimingOptions& o,
   }
   std::unique_ptr<gl::FullscreenQuad> quad;
   std::unique_ptr<SphereBuffers> sphere;
+  UniformBuffers ubos(g);  // uniform blocks of a block-mode program, for every timed draw
   if (d.sphere) {
     std::string err;
-    if (!apply_shading_state(g, b.program, d.legacy, d.state, &err)) {
+    if (!apply_shading_state(g, b.program, d.legacy, d.state, &err, &ubos)) {
       copy_str(slot->error, kErrorBytes, err);
       g.DeleteProgram(b.program);
       return;

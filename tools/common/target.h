@@ -25,6 +25,13 @@ struct Target {
   // Line after "#line N" is N+1 below desktop 330; N from 330 up and in every ES version.
   bool line_directive_names_next_line() const { return es || version >= 330; }
   bool explicit_locations() const { return es ? version >= 300 : version >= 330; }
+  // std140 uniform blocks can hold the mirrored state: core 1.40+ (no legacy built-ins to
+  // mirror in compatibility profiles) and ES 3.00+.
+  bool uniform_blocks() const { return es ? version >= 300 : version >= 140 && !compat; }
+  // layout(binding = N) on a block: GLSL 4.20 and ES 3.10 (ARB_shading_language_420pack).
+  bool block_binding() const { return es ? version >= 310 : version >= 420; }
+  // SPIR-V for Vulkan: desktop core targets that can carry bindings in the source.
+  bool vulkan_spirv() const { return !es && !compat && version >= 420; }
   bool operator==(const Target&) const = default;
 };
 

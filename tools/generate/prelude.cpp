@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
+#include "common/uniform_blocks.h"
+
 namespace sk {
 
 namespace {
 
 // Field-for-field mirrors of gl_LightSourceParameters, gl_MaterialParameters and
 // gl_LightModelParameters (GLSL 1.20 spec, section 7.5), for targets without them.
-const char* const kMirroredState[] = {
+const char* const kMirroredTypes[] = {
     "struct sk_LightSourceParameters {",
     "  vec4 ambient;",
     "  vec4 diffuse;",
@@ -23,7 +25,6 @@ const char* const kMirroredState[] = {
     "  float linearAttenuation;",
     "  float quadraticAttenuation;",
     "};",
-    "uniform sk_LightSourceParameters sk_LightSource[SK_MAX_LIGHTS];",
     "struct sk_MaterialParameters {",
     "  vec4 emission;",
     "  vec4 ambient;",
@@ -31,10 +32,15 @@ const char* const kMirroredState[] = {
     "  vec4 specular;",
     "  float shininess;",
     "};",
-    "uniform sk_MaterialParameters sk_FrontMaterial;",
     "struct sk_LightModelParameters {",
     "  vec4 ambient;",
     "};",
+};
+
+// The state itself, as loose uniforms...
+const char* const kLooseState[] = {
+    "uniform sk_LightSourceParameters sk_LightSource[SK_MAX_LIGHTS];",
+    "uniform sk_MaterialParameters sk_FrontMaterial;",
     "uniform sk_LightModelParameters sk_LightModel;",
     "uniform mat4 sk_ModelViewMatrix;",
     "uniform mat4 sk_ProjectionMatrix;",
@@ -42,10 +48,29 @@ const char* const kMirroredState[] = {
     "uniform mat3 sk_NormalMatrix;",
 };
 
+// ... or in std140 blocks without instance names, so sources read the same names either way
+// (block names and bindings: common/uniform_blocks.h). %L is the block's layout qualifier.
+const char* const kBlockState[] = {
+    "%L(0) uniform sk_LightBlock {",
+    "  sk_LightSourceParameters sk_LightSource[SK_MAX_LIGHTS];",
+    "};",
+    "%L(1) uniform sk_MaterialBlock {",
+    "  sk_MaterialParameters sk_FrontMaterial;",
+    "  sk_LightModelParameters sk_LightModel;",
+    "};",
+    "%L(2) uniform sk_TransformBlock {",
+    "  mat4 sk_ModelViewMatrix;",
+    "  mat4 sk_ProjectionMatrix;",
+    "  mat4 sk_ModelViewProjectionMatrix;",
+    "  mat3 sk_NormalMatrix;",
+    "};",
+};
+
 }  // namespace
 
-Prelude make_prelude(const Target& t, Stage stage, int max_lights) {
+Prelude make_prelude(const Target& t, Stage stage, int max_lights, bool uniform_blocks) {
   Prelude p;
+  const bool blocks = uniform_blocks && t.uniform_blocks();
   auto def = [&](std::string n, std::string v) { p.macros.emplace_back(std::move(n), std::move(v)); };
   const bool vert = stage == Stage::Vertex;
   def("SK_GLSL_VERSION", fmt::format("{}", t.version));
@@ -53,6 +78,10 @@ Prelude make_prelude(const Target& t, Stage stage, int max_lights) {
   def("SK_LEGACY_BUILTINS", t.legacy_builtins() ? "1" : "0");
   def(vert ? "SK_VERTEX_STAGE" : "SK_FRAGMENT_STAGE", "1");
   def("SK_MAX_LIGHTS", fmt::format("{}", max_lights));
+  // Blocks for the package's own uniforms too (glsl/programs/include/models.glsl).
+  def("SK_UNIFORM_BLOCKS", blocks ? "1" : "0");
+  if (blocks)
+    def("SK_STD140(n)", t.block_binding() ? "layout(std140, binding = n)" : "layout(std140)");
 
   // Stage keywords.
   if (t.legacy_keywords()) {
@@ -120,14 +149,19 @@ Prelude make_prelude(const Target& t, Stage stage, int max_lights) {
     }
   }
   if (!t.legacy_builtins()) {
-    for (const char* l : kMirroredState) d.push_back(l);
+    for (const char* l : kMirroredTypes) d.push_back(l);
+    if (blocks) {
+      for (std::string l : kBlockState) {
+        if (l.starts_with("%L(")) l = fmt::format("SK_STD140({}", l.substr(3));
+        d.push_back(l);
+      }
+    } else {
+      for (const char* l : kLooseState) d.push_back(l);
+    }
     if (vert) {
-      const char* inputs[][2] = {{"vec4", "sk_Vertex"}, {"vec3", "sk_Normal"},
-                                 {"vec4", "sk_MultiTexCoord0"}};
-      for (int i = 0; i < 3; ++i) {
-        std::string layout = t.explicit_locations() ? fmt::format("layout(location = {}) ", i) : "";
-        d.push_back(fmt::format("{}{} {} {};", layout, t.legacy_keywords() ? "attribute" : "in",
-                                inputs[i][0], inputs[i][1]));
+      for (const auto& a : kAttributes) {
+        std::string layout = t.explicit_locations() ? fmt::format("layout(location = {}) ", a.location) : "";
+        d.push_back(fmt::format("{}{} {} {};", layout, t.legacy_keywords() ? "attribute" : "in", a.type, a.name));
       }
     }
   }

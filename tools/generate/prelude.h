@@ -19,6 +19,8 @@ struct Prelude {
 
 inline constexpr int kDefaultMaxLights = 8;  // gl_MaxLights is at least 8
 
-Prelude make_prelude(const Target& t, Stage stage, int max_lights = kDefaultMaxLights);
+// uniform_blocks: std140 blocks instead of loose uniforms where the target has them.
+Prelude make_prelude(const Target& t, Stage stage, int max_lights = kDefaultMaxLights,
+                     bool uniform_blocks = false);
 
 }  // namespace sk

@@ -19,7 +19,7 @@ Variant generate_variant(const VariantRequest& req) {
   v.target = req.target;
   v.stage = req.stage;
   const Target& t = req.target;
-  Prelude prelude = make_prelude(t, req.stage, req.max_lights);
+  Prelude prelude = make_prelude(t, req.stage, req.max_lights, req.uniform_blocks);
 
   ResolveOptions ro;
   ro.include_dirs = req.include_dirs;
@@ -32,6 +32,7 @@ Variant generate_variant(const VariantRequest& req) {
   ResolveResult r = req.source_text ? resolve_source(*req.source_text, ro) : resolve_file(req.source, ro);
   v.diags = r.diags;
   v.dependencies = r.paths;
+  v.macros = r.macros;
   if (!r.ok()) return v;
 
   // Map file 0 is the generated text; source files follow in resolver order.

@@ -20,6 +20,7 @@ struct VariantRequest {
   std::vector<std::filesystem::path> include_dirs;
   std::vector<std::pair<std::string, std::string>> defines;  // -D and manifest, in order
   int max_lights = 8;
+  bool uniform_blocks = false;  // std140 blocks where the target has them (Target::uniform_blocks)
   SourceCache* cache = nullptr;
   const SourceFile* source_text = nullptr;  // when set, used instead of reading `source`
 };
@@ -32,6 +33,7 @@ struct Variant {
                            // compilers report physical lines that the map translates
   LineMap map;
   std::vector<std::filesystem::path> dependencies;  // every file read, entry first
+  std::vector<std::pair<std::string, std::string>> macros;  // object-like macros after the source
   std::vector<Diagnostic> diags;
   bool ok() const { return !has_errors(diags); }
 };

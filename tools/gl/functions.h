@@ -96,6 +96,13 @@ namespace sk::gl {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers, true)                                      \
   X(PFNGLBINDBUFFERPROC, BindBuffer, true)                                            \
   X(PFNGLBUFFERDATAPROC, BufferData, true)                                            \
+  X(PFNGLBINDBUFFERBASEPROC, BindBufferBase, true)                                    \
+  X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex, true)                        \
+  X(PFNGLGETACTIVEUNIFORMBLOCKIVPROC, GetActiveUniformBlockiv, true)                  \
+  X(PFNGLGETACTIVEUNIFORMBLOCKNAMEPROC, GetActiveUniformBlockName, true)              \
+  X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding, true)                          \
+  X(PFNGLGETUNIFORMINDICESPROC, GetUniformIndices, true)                              \
+  X(PFNGLGETACTIVEUNIFORMSIVPROC, GetActiveUniformsiv, true)                          \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays, true)                                  \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays, true)                            \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray, true)                                  \

@@ -111,7 +111,8 @@ class Loader {
     if (const toml::node* b = root.get("build")) {
       if (!b->is_table()) fail(*b, "'build' must be a table");
       const toml::table& bt = *b->as_table();
-      only_keys(bt, {"include_dirs", "targets", "spirv"}, "[build]");
+      only_keys(bt, {"include_dirs", "targets", "spirv", "vulkan", "uniform_blocks", "strip", "reflection", "header"},
+                "[build]");
       if (const toml::node* inc = bt.get("include_dirs")) {
         const toml::array* a = inc->as_array();
         if (!a) fail(*inc, "'include_dirs' must be an array of strings");
@@ -125,10 +126,18 @@ class Loader {
         }
       }
       if (const toml::node* t = bt.get("targets")) m_->targets = targets(*t, "[build]");
-      if (const toml::node* s = bt.get("spirv")) {
-        if (!s->is_boolean()) fail(*s, "'spirv' must be true or false");
-        m_->spirv = s->as_boolean()->get();
-      }
+      auto flag = [&](const char* key, bool* out) {
+        if (const toml::node* s = bt.get(key)) {
+          if (!s->is_boolean()) fail(*s, fmt::format("'{}' must be true or false", key));
+          *out = s->as_boolean()->get();
+        }
+      };
+      flag("spirv", &m_->spirv);
+      flag("vulkan", &m_->outputs.vulkan);
+      flag("uniform_blocks", &m_->outputs.uniform_blocks);
+      flag("strip", &m_->outputs.strip);
+      flag("reflection", &m_->outputs.reflection);
+      flag("header", &m_->outputs.header);
     }
     if (const toml::node* d = root.get("defines")) m_->defines = defines(*d, "[defines]");
     if (const toml::node* l = root.get("lint")) lint(*l);

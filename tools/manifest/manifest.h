@@ -27,6 +27,15 @@ struct LintSuppressSpec {
   int line = 0;
 };
 
+// What the build writes besides the stage files ([build] keys; each also a build option).
+struct OutputOptions {
+  bool uniform_blocks = false;  // std140 blocks on targets that have them (Target::uniform_blocks)
+  bool strip = false;           // stages with only what main() reaches
+  bool reflection = false;      // <target>/<program>.reflect.json
+  bool header = false;          // include/<program>.h (C++17)
+  bool vulkan = false;          // <program>.<stage>.vk.spv for Vulkan (needs uniform_blocks)
+};
+
 struct Manifest {
   std::filesystem::path path;  // absolute path of manifest.toml
   std::filesystem::path root;  // its folder
@@ -36,6 +45,7 @@ struct Manifest {
   std::vector<Target> targets;
   Defines defines;
   bool spirv = false;
+  OutputOptions outputs;
   std::vector<ProgramSpec> programs;
   std::vector<LintSuppressSpec> lint_suppress;
   std::vector<std::pair<std::string, std::string>> lint_rules;  // rule id -> level

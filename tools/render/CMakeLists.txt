@@ -1,4 +1,4 @@
-target_sources(shadekit_core PRIVATE mesh.cpp shading_state.cpp draw.cpp
+target_sources(shadekit_core PRIVATE mesh.cpp shading_state.cpp block_upload.cpp draw.cpp
                                      obj_loader.cpp png_writer.cpp label_text.cpp camera.cpp
                                      render_config.cpp contact_sheet.cpp render_job.cpp)
 target_link_libraries(shadekit_core PUBLIC glm::glm)

@@ -99,7 +99,7 @@ bool render(const gl::Context& ctx, const RenderTarget& rt, Image* out, std::str
 
 bool render_with_program(const gl::Context& ctx, const std::string& vertex, const std::string& fragment,
                          bool legacy, const Mesh& mesh, const ShadingState& state,
-                         const RenderTarget& rt, Image* out, std::string* error) {
+                         const RenderTarget& rt, Image* out, std::string* error, const UniformSetter& set_uniforms) {
   const gl::Functions& g = ctx.gl();
   gl::BuildResult b = gl::build_program(g, {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}, true);
   if (!b.ok) {
@@ -110,7 +110,9 @@ bool render_with_program(const gl::Context& ctx, const std::string& vertex, cons
   }
   bool ok = render(ctx, rt, out, error, [&] {
     g.UseProgram(b.program);
-    if (!apply_shading_state(g, b.program, legacy, state, error)) return false;
+    UniformBuffers ubos(g);  // the program's uniform blocks, if any, until the draw is done
+    if (set_uniforms ? !set_uniforms(g, b.program, error) : !apply_shading_state(g, b.program, legacy, state, error, &ubos))
+      return false;
     MeshBuffers mb(g, mesh);
     if (legacy) mb.conventional();
     else mb.generic(g.GetAttribLocation(b.program, "sk_Vertex"), g.GetAttribLocation(b.program, "sk_Normal"));

@@ -1,6 +1,7 @@
 // Drawing a mesh with a program (any variant) or with the fixed-function pipeline into an
 // offscreen framebuffer, and reading the image back.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,14 @@ struct Image {
   std::vector<float> rgba;  // row 0 at the bottom (GL order)
 };
 
+// Sets a program's uniforms in place of apply_shading_state (program current); false with
+// *error to fail the draw. Whatever it binds must live until the draw is done.
+using UniformSetter = std::function<bool(const gl::Functions&, GLuint program, std::string* error)>;
+
 bool render_with_program(const gl::Context& ctx, const std::string& vertex, const std::string& fragment,
                          bool legacy_builtins, const Mesh& mesh, const ShadingState& state,
-                         const RenderTarget& rt, Image* out, std::string* error);
+                         const RenderTarget& rt, Image* out, std::string* error,
+                         const UniformSetter& set_uniforms = {});
 
 bool render_fixed_function(const gl::Context& ctx, const Mesh& mesh, const ShadingState& state,
                            const RenderTarget& rt, Image* out, std::string* error);

@@ -5,14 +5,11 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <set>
+
 namespace sk {
 
 namespace {
-
-void uniform4(const gl::Functions& g, GLuint p, const std::string& name, const glm::vec4& v) {
-  GLint loc = g.GetUniformLocation(p, name.c_str());
-  if (loc >= 0) g.Uniform4fv(loc, 1, glm::value_ptr(v));
-}
 
 void legacy_state(const gl::Functions& g, const ShadingState& s) {
   // Light positions are given in eye space: set them under an identity modelview (the
@@ -53,39 +50,66 @@ void apply_fixed_function(const gl::Functions& g, const ShadingState& s) {
   g.ShadeModel(GL_SMOOTH);
 }
 
+BlockValues shading_values(const ShadingState& s) {
+  BlockValues v;
+  auto vec4 = [](const glm::vec4& x) { return std::vector<float>{x.x, x.y, x.z, x.w}; };
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    const LightState& L = s.lights[i];
+    std::string b = fmt::format("sk_LightSource[{}].", i);
+    v.floats[b + "ambient"] = vec4(L.ambient);
+    v.floats[b + "diffuse"] = vec4(L.diffuse);
+    v.floats[b + "specular"] = vec4(L.specular);
+    v.floats[b + "position"] = vec4(L.position);
+    // halfVector as the fixed pipeline defines it for an infinite viewer.
+    glm::vec3 h = glm::normalize(glm::vec3(L.position) + glm::vec3(0, 0, 1));
+    v.floats[b + "halfVector"] = vec4(glm::vec4(h, 0));
+  }
+  const MaterialState& m = s.material;
+  v.floats["sk_FrontMaterial.emission"] = vec4(m.emission);
+  v.floats["sk_FrontMaterial.ambient"] = vec4(m.ambient);
+  v.floats["sk_FrontMaterial.diffuse"] = vec4(m.diffuse);
+  v.floats["sk_FrontMaterial.specular"] = vec4(m.specular);
+  v.floats["sk_FrontMaterial.shininess"] = {m.shininess};
+  v.floats["sk_LightModel.ambient"] = vec4(s.light_model_ambient);
+  glm::mat4 mvp = s.projection * s.modelview;
+  glm::mat3 nm = glm::inverseTranspose(glm::mat3(s.modelview));
+  auto mat = [](const float* p, int n) { return std::vector<float>(p, p + n); };
+  v.floats["sk_ModelViewMatrix"] = mat(glm::value_ptr(s.modelview), 16);
+  v.floats["sk_ProjectionMatrix"] = mat(glm::value_ptr(s.projection), 16);
+  v.floats["sk_ModelViewProjectionMatrix"] = mat(glm::value_ptr(mvp), 16);
+  v.floats["sk_NormalMatrix"] = mat(glm::value_ptr(nm), 9);
+  return v;
+}
+
 bool apply_shading_state(const gl::Functions& g, GLuint p, bool legacy, const ShadingState& s,
-                         std::string* error) {
+                         std::string* error, UniformBuffers* buffers) {
+  std::set<std::string> in_blocks;
+  if (has_uniform_blocks(g, p)) {
+    if (!buffers) {
+      *error = "the program has uniform blocks: its draw needs buffers for them";
+      return false;
+    }
+    BlockValues v = shading_values(s);
+    v.floats.insert(s.uniforms_f.begin(), s.uniforms_f.end());
+    v.ints.insert(s.uniforms_i.begin(), s.uniforms_i.end());
+    if (!upload_uniform_blocks(g, p, v, buffers, &in_blocks, error)) return false;
+  }
   if (legacy) {
     legacy_state(g, s);
   } else {
-    for (std::size_t i = 0; i < s.lights.size(); ++i) {
-      const LightState& L = s.lights[i];
-      std::string b = fmt::format("sk_LightSource[{}].", i);
-      uniform4(g, p, b + "ambient", L.ambient);
-      uniform4(g, p, b + "diffuse", L.diffuse);
-      uniform4(g, p, b + "specular", L.specular);
-      uniform4(g, p, b + "position", L.position);
-      // halfVector as the fixed pipeline defines it for an infinite viewer.
-      glm::vec3 h = glm::normalize(glm::vec3(L.position) + glm::vec3(0, 0, 1));
-      uniform4(g, p, b + "halfVector", glm::vec4(h, 0));
+    // Loose uniforms by name; a name the program lacks (or holds in a block) is skipped.
+    BlockValues v = shading_values(s);
+    for (const auto& [name, x] : v.floats) {
+      GLint loc = g.GetUniformLocation(p, name.c_str());
+      if (loc < 0) continue;
+      if (x.size() == 4) g.Uniform4fv(loc, 1, x.data());
+      else if (x.size() == 1) g.Uniform1f(loc, x[0]);
+      else if (x.size() == 9) g.UniformMatrix3fv(loc, 1, GL_FALSE, x.data());
+      else if (x.size() == 16) g.UniformMatrix4fv(loc, 1, GL_FALSE, x.data());
     }
-    const MaterialState& m = s.material;
-    uniform4(g, p, "sk_FrontMaterial.emission", m.emission);
-    uniform4(g, p, "sk_FrontMaterial.ambient", m.ambient);
-    uniform4(g, p, "sk_FrontMaterial.diffuse", m.diffuse);
-    uniform4(g, p, "sk_FrontMaterial.specular", m.specular);
-    GLint sh = g.GetUniformLocation(p, "sk_FrontMaterial.shininess");
-    if (sh >= 0) g.Uniform1f(sh, m.shininess);
-    uniform4(g, p, "sk_LightModel.ambient", s.light_model_ambient);
-    glm::mat4 mvp = s.projection * s.modelview;
-    glm::mat3 nm = glm::inverseTranspose(glm::mat3(s.modelview));
-    GLint loc;
-    if ((loc = g.GetUniformLocation(p, "sk_ModelViewMatrix")) >= 0) g.UniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(s.modelview));
-    if ((loc = g.GetUniformLocation(p, "sk_ProjectionMatrix")) >= 0) g.UniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(s.projection));
-    if ((loc = g.GetUniformLocation(p, "sk_ModelViewProjectionMatrix")) >= 0) g.UniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(mvp));
-    if ((loc = g.GetUniformLocation(p, "sk_NormalMatrix")) >= 0) g.UniformMatrix3fv(loc, 1, GL_FALSE, glm::value_ptr(nm));
   }
   for (const auto& [name, v] : s.uniforms_f) {
+    if (in_blocks.count(name)) continue;
     GLint loc = g.GetUniformLocation(p, name.c_str());
     if (loc < 0) {
       *error = fmt::format("the program has no active uniform '{}'", name);
@@ -102,6 +126,7 @@ bool apply_shading_state(const gl::Functions& g, GLuint p, bool legacy, const Sh
     }
   }
   for (const auto& [name, v] : s.uniforms_i) {
+    if (in_blocks.count(name)) continue;
     GLint loc = g.GetUniformLocation(p, name.c_str());
     if (loc < 0) {
       *error = fmt::format("the program has no active uniform '{}'", name);

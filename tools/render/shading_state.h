@@ -11,6 +11,7 @@
 
 #include "common/target.h"
 #include "gl/context.h"
+#include "render/block_upload.h"
 
 namespace sk {
 
@@ -37,8 +38,14 @@ struct ShadingState {
 
 // Applies state for a program about to draw (program current). Returns false with *error
 // when a named uniform is missing from the program (a typo must not pass silently).
+// A program with std140 uniform blocks gets them filled through `buffers` (render/block_upload.h),
+// which must outlive the draw.
 bool apply_shading_state(const gl::Functions& g, GLuint program, bool legacy_builtins,
-                         const ShadingState& s, std::string* error);
+                         const ShadingState& s, std::string* error, UniformBuffers* buffers = nullptr);
+
+// The state's values under the GL names of the mirrored uniforms ("sk_LightSource[0].diffuse",
+// "sk_NormalMatrix", ...), matrices column by column.
+BlockValues shading_values(const ShadingState& s);
 
 // The same state for the fixed-function pipeline (lighting enabled, no program).
 void apply_fixed_function(const gl::Functions& g, const ShadingState& s);

@@ -15,6 +15,13 @@ void MacroTable::define(std::string name, std::string value, bool function_like)
 
 void MacroTable::undefine(const std::string& name) { macros_.erase(name); }
 
+std::vector<std::pair<std::string, std::string>> MacroTable::object_like() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [name, m] : macros_)
+    if (!m.function_like) out.emplace_back(name, m.value);
+  return out;
+}
+
 const std::string* MacroTable::value(const std::string& name) const {
   auto it = macros_.find(name);
   if (it == macros_.end() || it->second.function_like) return nullptr;

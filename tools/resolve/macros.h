@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace sk {
 
@@ -15,6 +17,8 @@ class MacroTable {
   void undefine(const std::string& name);
   bool defined(const std::string& name) const { return macros_.count(name) != 0; }
   const std::string* value(const std::string& name) const;  // null for undefined or fn-like
+  // The object-like macros defined now, by name.
+  std::vector<std::pair<std::string, std::string>> object_like() const;
 
   // Evaluates a #if/#elif expression: integers, defined X / defined(X), object-like macros
   // (expanded recursively), undefined identifiers as 0, and C's operators with their

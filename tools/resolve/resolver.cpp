@@ -71,6 +71,7 @@ class Resolver {
     if (f.text.find_first_not_of(" \t\n") == std::string::npos)
       error(f.display, 0, 0, "file is empty: a program stage needs at least a main()");
     process(f);
+    r_->macros = macros_.object_like();
   }
 
  private:

@@ -41,6 +41,7 @@ struct ResolveResult {
   std::vector<std::string> files;             // display paths; 0 is the entry file
   std::vector<std::filesystem::path> paths;   // absolute paths, same order (the dependencies)
   std::vector<ResolvedLine> lines;
+  std::vector<std::pair<std::string, std::string>> macros;  // object-like macros at the end
   std::vector<Diagnostic> diags;
   bool ok() const { return !has_errors(diags); }
 };

@@ -3,9 +3,13 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <glslang/build_info.h>
+#include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "validate/compiler_log.h"
 
@@ -32,20 +36,29 @@ struct Built {
   bool parsed = true, linked = false;
 };
 
-Built build(const Target& t, const std::vector<StageText>& stages, bool spirv,
+enum class Rules { Plain, OpenGL, Vulkan };
+
+Built build(const Target& t, const std::vector<StageText>& stages, Rules rules,
             std::vector<Diagnostic>* diags) {
+  const bool spirv = rules != Rules::Plain;
   ensure_init();
   Built b;
   EShMessages msgs = kMessages;
   if (spirv) msgs = static_cast<EShMessages>(msgs | EShMsgSpvRules);
+  if (rules == Rules::Vulkan) msgs = static_cast<EShMessages>(msgs | EShMsgVulkanRules);
   for (const auto& st : stages) {
     auto sh = std::make_unique<glslang::TShader>(language(st.stage));
     const char* src = st.text->c_str();
     sh->setStrings(&src, 1);
     if (spirv) {
       // Only for SPIR-V: below 330 these calls make glslang fail (platform notes).
-      sh->setEnvInput(glslang::EShSourceGlsl, language(st.stage), glslang::EShClientOpenGL, 100);
-      sh->setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+      if (rules == Rules::Vulkan) {
+        sh->setEnvInput(glslang::EShSourceGlsl, language(st.stage), glslang::EShClientVulkan, 100);
+        sh->setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+      } else {
+        sh->setEnvInput(glslang::EShSourceGlsl, language(st.stage), glslang::EShClientOpenGL, 100);
+        sh->setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+      }
       sh->setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
       sh->setAutoMapLocations(true);
       sh->setAutoMapBindings(true);
@@ -84,11 +97,11 @@ void glslang_init() { static ProcessInit init; }
 GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& stages,
                                 bool want_spirv) {
   GlslangOutcome out;
-  Built b = build(t, stages, false, &out.diags);
+  Built b = build(t, stages, Rules::Plain, &out.diags);
   out.ok = b.parsed && b.linked;
   if (!out.ok || !want_spirv || t.es || t.version < 330) return out;
   // SPIR-V for OpenGL: a second parse under SPIR-V rules (locations mapped automatically).
-  Built s = build(t, stages, true, &out.diags);
+  Built s = build(t, stages, Rules::OpenGL, &out.diags);
   if (!s.parsed || !s.linked) {
     out.ok = false;
     return out;
@@ -105,13 +118,67 @@ GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& s
 
 std::vector<std::string> glslang_active_uniforms(const Target& t,
                                                  const std::vector<StageText>& stages) {
-  Built b = build(t, stages, false, nullptr);
+  Built b = build(t, stages, Rules::Plain, nullptr);
   std::vector<std::string> names;
   if (!b.linked || !b.program->buildReflection()) return names;
   for (int i = 0; i < b.program->getNumUniformVariables(); ++i)
     names.push_back(b.program->getUniform(i).name);
   std::sort(names.begin(), names.end());
   return names;
+}
+
+}  // namespace sk
+
+namespace sk {
+
+void with_glslang_program(const Target& t, const std::vector<StageText>& stages,
+                          const std::function<void(glslang::TProgram*)>& fn) {
+  Built b = build(t, stages, Rules::Plain, nullptr);
+  fn(b.parsed && b.linked ? b.program.get() : nullptr);
+}
+
+std::string glslang_version() {
+  return fmt::format("glslang {}.{}.{}{}", GLSLANG_VERSION_MAJOR, GLSLANG_VERSION_MINOR,
+                     GLSLANG_VERSION_PATCH, GLSLANG_VERSION_FLAVOR);
+}
+
+bool glslang_vulkan_spirv(const Target& t, const std::vector<StageText>& stages,
+                          std::vector<std::vector<std::uint32_t>>* out, std::vector<Diagnostic>* diags) {
+  std::string label = stages.empty() ? std::string() : stages.back().label;
+  if (!t.vulkan_spirv()) {
+    diags->push_back({label, 0, 0, Severity::Error,
+                      fmt::format("no Vulkan SPIR-V for target {}: it needs a desktop core target "
+                                  "from 420 (bindings in the source)", t.name()),
+                      "glslang"});
+    return false;
+  }
+  std::vector<Diagnostic> d;
+  Built b = build(t, stages, Rules::Vulkan, &d);
+  for (auto& x : d) x.message = "Vulkan: " + x.message;
+  diags->insert(diags->end(), d.begin(), d.end());
+  if (!b.parsed || !b.linked) return false;
+  spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+  std::string messages;
+  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos, const char* m) {
+    messages += fmt::format("{}(word {})", m, pos.index);
+  });
+  out->clear();
+  for (const auto& st : stages) {
+    std::vector<std::uint32_t> words;
+    glslang::SpvOptions opts;
+    opts.disableOptimizer = true;
+    glslang::GlslangToSpv(*b.program->getIntermediate(language(st.stage)), words, &opts);
+    messages.clear();
+    if (!tools.Validate(words)) {
+      diags->push_back({st.label, 0, 0, Severity::Error,
+                        fmt::format("Vulkan: SPIRV-Tools rejects the {} stage for vulkan1.0: {}",
+                                    stage_name(st.stage), messages),
+                        "spirv-val"});
+      return false;
+    }
+    out->push_back(std::move(words));
+  }
+  return true;
 }
 
 }  // namespace sk

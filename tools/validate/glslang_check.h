@@ -2,12 +2,17 @@
 // version (ES as ES), link the program, optionally emit SPIR-V for targets >= 330.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "common/diagnostic.h"
 #include "common/line_map.h"
 #include "common/target.h"
+
+namespace glslang {
+class TProgram;
+}
 
 namespace sk {
 
@@ -33,6 +38,21 @@ GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& s
 
 // The active uniforms of a linked program (glslang reflection), sorted by name. Empty when
 // the program does not link.
+// Parses and links the stages (no SPIR-V rules) and calls fn with the linked program, or with
+// null when a stage does not parse or the program does not link. For reflection.
+void with_glslang_program(const Target& t, const std::vector<StageText>& stages,
+                          const std::function<void(glslang::TProgram*)>& fn);
+
+// "glslang 12.0.0", from the headers the toolchain was built with.
+std::string glslang_version();
+
+// SPIR-V for Vulkan 1.0 (set/binding decorations from the source, locations of in/out mapped
+// automatically), one module per stage, each checked by SPIRV-Tools' validator for
+// vulkan1.0. Needs every non-opaque uniform in a block: the uniform-block build. False with
+// diagnostics on any failure.
+bool glslang_vulkan_spirv(const Target& t, const std::vector<StageText>& stages,
+                          std::vector<std::vector<std::uint32_t>>* out, std::vector<Diagnostic>* diags);
+
 std::vector<std::string> glslang_active_uniforms(const Target& t,
                                                  const std::vector<StageText>& stages);
 

@@ -38,7 +38,8 @@ class MesaValidator {
   MesaValidator(const MesaValidator&) = delete;
   MesaValidator& operator=(const MesaValidator&) = delete;
   MesaOutcome validate(const Target& t, const std::vector<StageText>& stages);
-  // "llvmpipe (LLVM 15.0.6, 256 bits)" etc. of the last context used; empty if none.
+  // GL_RENDERER and GL_VERSION of the last context used ("llvmpipe (LLVM 15.0.6, 256 bits),
+  // 4.5 (Core Profile) Mesa 22.3.6"); empty if none.
   std::string renderer() const { return renderer_; }
   // Whether the driver runs in a child process (false: in process, see above).
   bool isolated() const;

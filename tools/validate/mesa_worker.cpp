@@ -132,7 +132,7 @@ MesaRaw MesaWorker::compile(const Target& t, const std::vector<MesaStage>& stage
   }
   gl::Context* ctx = context_for(t, &out.note);
   if (!ctx) return out;
-  out.renderer = ctx->renderer();
+  out.renderer = ctx->renderer() + ", " + ctx->version();  // "llvmpipe (...), 4.5 (Core Profile) Mesa 22.3.6"
   gl::BuildResult r;
   {
     // Mesa prints the NIR to stderr only with ST_DEBUG=nir: caught only then.

@@ -14,7 +14,7 @@
 #endif
 #include "../include/lighting.glsl"
 
-SK_VARYING vec4 v_color;
+SK_VARYING vec3 v_color;
 
 void main() {
   vec4 eye = SK_MODELVIEW_MATRIX * SK_VERTEX;
@@ -29,6 +29,6 @@ void main() {
     vec3 L = sk_safe_normalize(sk_program_light_vector(SK_LIGHT_SOURCE(i).position, eye.xyz), N);
     color += sk_program_light(SK_LIGHT_SOURCE(i).diffuse.rgb, SK_LIGHT_SOURCE(i).specular.rgb, N, L, V);
   }
-  v_color = vec4(clamp(color, 0.0, 1.0), SK_FRONT_MATERIAL.diffuse.a);
+  v_color = clamp(color, 0.0, 1.0);
   gl_Position = SK_FTRANSFORM();
 }

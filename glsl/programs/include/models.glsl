@@ -88,46 +88,98 @@
 #include "shadekit/cook_torrance.glsl"
 #endif
 
+// Which of the package's own uniforms this program reads: a selector for a model not fixed
+// by -D, a parameter that some included model uses and no SK_CONST_ bakes.
+#ifndef SK_DIFFUSE
+#define SK_HAS_DIFFUSE_SELECTOR 1
+#endif
+#ifndef SK_SPECULAR
+#define SK_HAS_SPECULAR_SELECTOR 1
+#endif
+#if defined(SK_USE_DIFFUSE_OREN_NAYAR) || defined(SK_USE_SPECULAR_WARD) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
+#define SK_NEEDS_ROUGHNESS 1
+#endif
+#if defined(SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
+#define SK_NEEDS_F0 1
+#endif
+#if defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY)
+#define SK_NEEDS_NU_NV 1
+#endif
+#if defined(SK_NEEDS_ROUGHNESS) && !defined(SK_CONST_ROUGHNESS)
+#define SK_UNIFORM_ROUGHNESS 1
+#endif
+#if defined(SK_NEEDS_F0) && !defined(SK_CONST_F0)
+#define SK_UNIFORM_F0 1
+#endif
+#if defined(SK_NEEDS_NU_NV) && !defined(SK_CONST_NU)
+#define SK_UNIFORM_NU 1
+#endif
+#if defined(SK_NEEDS_NU_NV) && !defined(SK_CONST_NV)
+#define SK_UNIFORM_NV 1
+#endif
+
+// The uniforms themselves: loose, or one std140 block (binding 3, common/uniform_blocks.h)
+// when the target has blocks and the build asks for them. A block needs a member, so it is
+// declared only when some parameter is a uniform.
+#if defined(SK_HAS_DIFFUSE_SELECTOR) || defined(SK_HAS_SPECULAR_SELECTOR) || defined(SK_UNIFORM_ROUGHNESS)
+#define SK_HAS_PARAM_UNIFORMS 1
+#elif defined(SK_UNIFORM_F0) || defined(SK_UNIFORM_NU) || defined(SK_UNIFORM_NV)
+#define SK_HAS_PARAM_UNIFORMS 1
+#endif
+#if SK_UNIFORM_BLOCKS && defined(SK_HAS_PARAM_UNIFORMS)
+#define SK_PARAM_BLOCK 1
+#define SK_PARAM
+SK_STD140(3) uniform sk_ParamBlock {
+#else
+#define SK_PARAM uniform
+#endif
+#ifdef SK_HAS_DIFFUSE_SELECTOR
+  SK_PARAM int sk_diffuse_model;
+#endif
+#ifdef SK_HAS_SPECULAR_SELECTOR
+  SK_PARAM int sk_specular_model;
+#endif
+#ifdef SK_UNIFORM_ROUGHNESS
+  SK_PARAM float sk_roughness;
+#endif
+#ifdef SK_UNIFORM_F0
+  SK_PARAM float sk_F0;
+#endif
+#ifdef SK_UNIFORM_NU
+  SK_PARAM float sk_nu;
+#endif
+#ifdef SK_UNIFORM_NV
+  SK_PARAM float sk_nv;
+#endif
+#ifdef SK_PARAM_BLOCK
+};
+#endif
+
 #ifdef SK_DIFFUSE
 #define SK_DIFFUSE_MODEL SK_DIFFUSE
 #else
-uniform int sk_diffuse_model;
 #define SK_DIFFUSE_MODEL sk_diffuse_model
 #endif
 #ifdef SK_SPECULAR
 #define SK_SPECULAR_MODEL SK_SPECULAR
 #else
-uniform int sk_specular_model;
 #define SK_SPECULAR_MODEL sk_specular_model
 #endif
-
-#if defined(SK_USE_DIFFUSE_OREN_NAYAR) || defined(SK_USE_SPECULAR_WARD) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
 #ifdef SK_CONST_ROUGHNESS
 const float sk_roughness = SK_CONST_ROUGHNESS;
-#else
-uniform float sk_roughness;
 #endif
-#endif
-#if defined(SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY) || defined(SK_USE_SPECULAR_COOK_TORRANCE)
 #ifdef SK_CONST_F0
 const float sk_F0 = SK_CONST_F0;
-#else
-uniform float sk_F0;
 #endif
-// The notes bind F0 to M_s (a colour); the scalar models take its mean.
-float sk_program_F0(vec3 Ms) { return sk_F0 >= 0.0 ? sk_F0 : (Ms.r + Ms.g + Ms.b) / 3.0; }
-#endif
-#if defined(SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY)
 #ifdef SK_CONST_NU
 const float sk_nu = SK_CONST_NU;
-#else
-uniform float sk_nu;
 #endif
 #ifdef SK_CONST_NV
 const float sk_nv = SK_CONST_NV;
-#else
-uniform float sk_nv;
 #endif
+#ifdef SK_NEEDS_F0
+// The notes bind F0 to M_s (a colour); the scalar models take its mean.
+float sk_program_F0(vec3 Ms) { return sk_F0 >= 0.0 ? sk_F0 : (Ms.r + Ms.g + Ms.b) / 3.0; }
 #endif
 
 // Geometric diffuse factor of the selected model (everything but M_d rho_d).
