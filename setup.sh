@@ -15,6 +15,11 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev
   valgrind
 )
+# Only the test suite needs these: clang++ compiles the generated C++ headers beside g++,
+# Debian's python3-jsonschema checks the reflection JSON against its schema, and Chromium
+# compiles the ES variants in WebGL 1 and WebGL 2 (ANGLE on SwiftShader).
+TEST_PACKAGES=(clang python3-jsonschema chromium)
+[ "${1:-build}" = "test" ] && PACKAGES+=("${TEST_PACKAGES[@]}")
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -55,6 +60,8 @@ case "$MODE" in
     configure_and_build build "${PLAIN[@]}"
     configure_and_build build-asan "${SANITIZED[@]}"
     status=0
+    # Chromium was installed above: a browser test that cannot start it fails, not skips.
+    export SHADEKIT_REQUIRE_BROWSER=1
     echo "== tests (RelWithDebInfo)"
     (cd build && ctest --output-on-failure -j "$JOBS") || status=1
     echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"

@@ -16,3 +16,4 @@ function(shadekit_browser_test name)
 endfunction()
 
 shadekit_browser_test(browser_webgl_es)
+shadekit_browser_test(browser_webgl_es_strip --strip)

@@ -114,7 +114,7 @@ TEST(foundationCli, FailingBuildLeavesOutputUntouched) {
   auto good = run_cli("build --depfile --out out", p.dir.path());
   ASSERT_EQ(good.code, 0) << good.err;
   auto before = ft::tree(p.dir / "out");
-  ASSERT_EQ(before.size(), 2u * 2u * 3u);  // 2 targets x 2 stages x (source, map, .d)
+  ASSERT_EQ(before.size(), 2u * 2u * 3u + 1u);  // 2 targets x 2 stages x (source, map, .d), lambert.d
   auto stamp = fs::last_write_time(p.dir / "out/450/lambert.frag");
   p.break_common();
   auto bad = run_cli("build --depfile --out out", p.dir.path());

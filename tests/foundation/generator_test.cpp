@@ -68,6 +68,7 @@ TEST(foundationGenerator, EveryBundledTargetValidatesWithGlslangAndMesa) {
 
 TEST(foundationGenerator, LegacyBuiltinsOnlyFor120) {
   sk::Manifest m = bundled();
+  m.outputs = {};  // loose uniforms at 4.50 (the bundled manifest asks for blocks)
   sk::BuildOptions o;
   sk::PackageBuild b = sk::build_package(m, o);
   ASSERT_TRUE(b.ok());
@@ -131,7 +132,9 @@ TEST(foundationGenerator, DeterministicAcrossRunsAndWrites) {
   ASSERT_TRUE(sk::write_package(b2, t / "two", false, &err)) << err;
   ASSERT_TRUE(sk::write_package(b1, t / "three", false, &err)) << err;
   auto one = ft::tree(t / "one");
-  EXPECT_EQ(one.size(), m.programs.size() * 5 * 4);  // 2 stages x (source + map) x 5 targets
+  // 2 stages x (source + map) x 5 targets, a reflection per target, a header, and the two
+  // stages' Vulkan SPIR-V at 450 (the bundled manifest's outputs).
+  EXPECT_EQ(one.size(), m.programs.size() * (5 * 4 + 5 + 1 + 2));
   EXPECT_EQ(one, ft::tree(t / "two"));
   EXPECT_EQ(one, ft::tree(t / "three"));
   bool saw = false;

@@ -65,7 +65,10 @@ TEST(stripPrograms, MeetsTheSizeGoals) {
       const Variant& f = p.full[s];
       const Variant& x = p.stripped[s];
       if (p.program == "lambert" && f.stage == Stage::Fragment) {
-        EXPECT_LT(lines_of(x.text).size(), 40u) << where(p, s) << "\n" << x.text;
+        // Under 40 lines; ES 1.00 adds its two precision fallback groups (#ifdef
+        // GL_FRAGMENT_PRECISION_HIGH, 8 lines), which only the driver can decide.
+        const std::size_t bound = p.target.es && p.target.version == 100 ? 48 : 40;
+        EXPECT_LT(lines_of(x.text).size(), bound) << where(p, s) << "\n" << x.text;
       }
       if (p.program.rfind("uber", 0) == 0) {
         EXPECT_LE(2 * x.text.size(), f.text.size()) << where(p, s);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "build/program_outputs.h"
 #include "common/source_file.h"
 #include "validate/glslang_check.h"
 #include "validate/mesa_check.h"
@@ -52,6 +53,14 @@ void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Di
 
 PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
   PackageBuild out;
+  out.manifest = m.display;
+  out.outputs = merged_outputs(m.outputs, opts.outputs);
+  if (out.outputs.vulkan && !out.outputs.uniform_blocks)
+    out.diags.push_back({m.display, 0, 0, Severity::Error,
+                         "Vulkan SPIR-V needs the uniform-block build: set uniform_blocks = true in [build] "
+                         "or pass --uniform-blocks",
+                         "build"});
+  if (!out.ok()) return out;
   SourceCache cache;
   std::vector<fs::path> inc = m.include_dirs;
   inc.insert(inc.end(), opts.include_dirs.begin(), opts.include_dirs.end());
@@ -74,63 +83,23 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
         rq.include_dirs = inc;
         rq.defines = defs;
         rq.cache = &cache;
+        rq.uniform_blocks = out.outputs.uniform_blocks;
         pb.stages.push_back(generate_variant(rq));
         const auto& d = pb.stages.back().diags;
         out.diags.insert(out.diags.end(), d.begin(), d.end());
         generated = generated && !has_errors(d);
       }
-      if (generated) validate_program(pb, opts.spirv, opts.mesa, &out.diags);
+      if (generated) {
+        validate_program(pb, opts.spirv, opts.mesa, &out.diags);
+        if (pb.glslang == Check::Pass && pb.mesa != Check::Fail)
+          finish_program(pb, out.outputs, defs, opts.spirv, opts.mesa, &out.diags);
+      }
       pb.milliseconds =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       out.programs.push_back(std::move(pb));
     }
   }
   return out;
-}
-
-namespace {
-
-std::string depfile_escape(const std::string& p) {
-  std::string o;
-  for (char c : p) {
-    if (c == ' ' || c == '#') o += '\\';
-    if (c == '$') o += '$';
-    o += c;
-  }
-  return o;
-}
-
-}  // namespace
-
-bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile, std::string* err) {
-  if (!b.ok()) {
-    *err = "the build has errors: nothing was written";
-    return false;
-  }
-  // Everything is rendered first; files are then replaced one by one, each atomically.
-  std::vector<std::pair<fs::path, std::string>> files;
-  for (const auto& pb : b.programs) {
-    fs::path dir = out_dir / pb.target.name();
-    for (std::size_t s = 0; s < pb.stages.size(); ++s) {
-      const Variant& v = pb.stages[s];
-      std::string base = fmt::format("{}.{}", pb.program, stage_extension(v.stage));
-      files.emplace_back(dir / base, v.text);
-      files.emplace_back(dir / (base + ".map.json"), v.map.to_json(base));
-      if (s < pb.spirv.size()) {
-        const auto& w = pb.spirv[s];
-        files.emplace_back(dir / (base + ".spv"),
-                           std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4));
-      }
-      if (depfile) {
-        std::string rule = depfile_escape(display_path(fs::absolute(dir / base))) + ":";
-        for (const auto& d : v.dependencies) rule += " " + depfile_escape(display_path(d));
-        files.emplace_back(dir / (base + ".d"), rule + "\n");
-      }
-    }
-  }
-  for (const auto& [path, content] : files)
-    if (!write_file_atomic(path, content, err)) return false;
-  return true;
 }
 
 }  // namespace sk

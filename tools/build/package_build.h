@@ -3,12 +3,14 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/diagnostic.h"
 #include "generate/variant.h"
 #include "manifest/manifest.h"
+#include "reflect/reflection.h"
 #include "validate/check.h"
 
 namespace sk {
@@ -20,22 +22,28 @@ struct BuildOptions {
   Defines defines;                                  // -D, after the manifest's
   std::vector<std::filesystem::path> include_dirs;  // -I, after the manifest's
   bool spirv = false;
+  OutputOptions outputs;          // or-ed with the manifest's [build] settings
   MesaValidator* mesa = nullptr;  // null: glslang only
 };
 
 struct ProgramBuild {
   std::string program;
   Target target;
-  std::vector<Variant> stages;  // vertex, fragment (or one stage alone)
+  std::vector<Variant> stages;  // vertex, fragment (or one stage alone): what is written
+  std::vector<Variant> full;    // with --strip, the stages before stripping (sizes, checks)
   Check glslang = Check::Fail;
   Check mesa = Check::Skipped;
   std::string mesa_note;  // why Mesa was skipped
   std::vector<std::vector<std::uint32_t>> spirv;
+  std::vector<std::vector<std::uint32_t>> vulkan_spirv;  // per stage, Vulkan 1.0
+  std::optional<ProgramReflection> reflection;
   std::vector<long> nir_instructions;  // per stage, when Mesa counted them (MesaOptions::count_nir)
   double milliseconds = 0;
 };
 
 struct PackageBuild {
+  std::string manifest;  // display path, named in headers
+  OutputOptions outputs;  // what write_package writes besides the stages
   std::vector<ProgramBuild> programs;
   std::vector<Diagnostic> diags;
   bool ok() const { return !has_errors(diags); }
@@ -51,8 +59,10 @@ void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
 // The Mesa half of validate_program alone (after glslang passed).
 void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags);
 
-// Writes DIR/<target>/<program>.<stage>, .<stage>.map.json, (.spv), (.d). Nothing is
-// written when the build has errors. Returns false with *err on an I/O failure.
+// Writes DIR/<target>/<program>.<stage>, .<stage>.map.json, (.spv, .vk.spv, .d), the
+// reflection DIR/<target>/<program>.reflect.json, the header DIR/include/<program>.h and,
+// with depfile, DIR/<program>.d naming every output of the program. Nothing is written when
+// the build has errors. Returns false with *err on an I/O failure.
 bool write_package(const PackageBuild& b, const std::filesystem::path& out_dir, bool depfile,
                    std::string* err);
 

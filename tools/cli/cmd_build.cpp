@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "build/package_build.h"
+#include "build/program_outputs.h"
 #include "cli/commands.h"
 #include "scene/report.h"
 #include "validate/mesa_check.h"
@@ -23,6 +24,7 @@ struct BuildArgs {
   std::string out = "out";
   std::vector<std::string> targets, defines, includes;
   bool depfile = false, spirv = false, no_mesa = false;
+  OutputOptions outputs;
   std::string scene;  // --scene: build a scene's specialized programs (tools/scene)
   std::string cost = "auto";  // --cost: how formulation costs are measured
   bool bake_constants = false;
@@ -56,6 +58,14 @@ void print_table(const PackageBuild& b, const std::vector<Target>& targets, bool
   if (mesa) std::cout << "(cells: glslang/Mesa)\n";
 }
 
+void print_sizes(const PackageBuild& b) {
+  std::cout << "stripped: program target stage  full lines/bytes -> stripped lines/bytes\n";
+  for (const auto& z : stage_sizes(b))
+    std::cout << fmt::format("  {:<32} {:<6} {:<4}  {:>4} / {:>6} -> {:>4} / {:>6}  ({:.0f} %)\n", z.program,
+                             z.target, z.stage, z.full_lines, z.full_bytes, z.lines, z.bytes,
+                             100.0 * static_cast<double>(z.bytes) / static_cast<double>(std::max<std::size_t>(z.full_bytes, 1)));
+}
+
 }  // namespace
 
 void add_build(CLI::App& app, Common& common, int* exit_code) {
@@ -69,6 +79,13 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--depfile", args->depfile, "Write a Makefile-style .d file beside each output");
   cmd->add_flag("--spirv", args->spirv, "Also write SPIR-V (.spv) for targets >= 330");
   cmd->add_flag("--no-mesa", args->no_mesa, "Validate with glslang only");
+  cmd->add_flag("--uniform-blocks", args->outputs.uniform_blocks,
+                "std140 uniform blocks for the mirrored state and the package's uniforms (core 1.40+, ES 3.00+)");
+  cmd->add_flag("--strip", args->outputs.strip, "Write each stage with only what main() reaches (validated again)");
+  cmd->add_flag("--reflect", args->outputs.reflection, "Write <target>/<program>.reflect.json (docs/reflection.md)");
+  cmd->add_flag("--header", args->outputs.header, "Write include/<program>.h, a C++17 header (docs/engine-outputs.md)");
+  cmd->add_flag("--vulkan", args->outputs.vulkan,
+                "Also write <program>.<stage>.vk.spv, SPIR-V for Vulkan 1.0, for core targets >= 420 (needs uniform blocks)");
   cmd->add_option("--scene", args->scene, "Build the specialized programs of a scene.toml (docs/scenes.md)");
   cmd->add_flag("--bake-constants", args->bake_constants, "With --scene: fold fixed parameter values in as constants");
   cmd->add_option("--cost", args->cost,
@@ -120,6 +137,7 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
     o.defines = parse_defines(args->defines);
     for (const auto& i : args->includes) o.include_dirs.push_back(fs::absolute(i));
     o.spirv = args->spirv || m.spirv;
+    o.outputs = args->outputs;
     std::unique_ptr<MesaValidator> mesa;
     if (!args->no_mesa) {
       mesa = std::make_unique<MesaValidator>();
@@ -138,11 +156,20 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
                        {"glslang", check_name(p.glslang)}, {"mesa", check_name(p.mesa)},
                        {"mesa_note", p.mesa_note}, {"ms", p.milliseconds}});
       j["results"] = std::move(res);
+      if (b.outputs.strip) {
+        auto sizes = nlohmann::ordered_json::array();
+        for (const auto& z : stage_sizes(b))
+          sizes.push_back({{"program", z.program}, {"target", z.target}, {"stage", z.stage},
+                           {"full_bytes", z.full_bytes}, {"full_lines", z.full_lines},
+                           {"bytes", z.bytes}, {"lines", z.lines}});
+        j["sizes"] = std::move(sizes);
+      }
       j["written"] = wrote;
       std::cout << j.dump(2) << "\n";
     } else {
       print_diagnostics(b.diags, common.format);
       print_table(b, targets, mesa != nullptr);
+      if (b.ok() && b.outputs.strip) print_sizes(b);
       if (mesa && !mesa->renderer().empty()) std::cout << "Mesa: " << mesa->renderer() << "\n";
       std::cout << (wrote ? fmt::format("wrote {}/\n", args->out)
                           : std::string("nothing written (errors above)\n"));

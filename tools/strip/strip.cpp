@@ -1,5 +1,7 @@
 #include "strip/strip.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <deque>
@@ -275,18 +277,23 @@ StripOutcome strip_variant(const Variant& full) {
   v.map = LineMap();
   for (const auto& f : full.map.files()) v.map.add_file(f);
   LineWriter w(&v, 0);
-  // The prelude's declarations that stay (precision, struct types, uniforms, outputs) have no
-  // source lines to keep apart: each run of them between preprocessor lines is written on
-  // one line, so a stage's own code is most of what it reads.
+  // The prelude's declarations that stay (precision, struct types, uniforms, blocks,
+  // outputs) have no source lines to keep apart: each is written on one line, a struct or a
+  // block with its members, so a stage's own code is most of what it reads.
   std::string run;
+  int depth = 0;
   auto flush = [&] {
     if (!run.empty()) w.generated(run);
     run.clear();
+    depth = 0;
   };
   for (std::size_t i = 0; i < kept.size(); ++i) {
     if (kept[i].empty()) continue;
     if (line_file[i] == 0 && model.directive_of[i] < 0) {
-      run += (run.empty() ? "" : " ") + trim(kept[i]);
+      const std::string t = trim(kept[i]);
+      run += (run.empty() ? "" : " ") + t;
+      depth += static_cast<int>(std::count(t.begin(), t.end(), '{') - std::count(t.begin(), t.end(), '}'));
+      if (depth <= 0 && !t.empty() && t.back() == ';') flush();
       continue;
     }
     flush();

@@ -1,0 +1,95 @@
+#include "build/program_outputs.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "common/source_file.h"
+#include "strip/strip.h"
+#include "validate/glslang_check.h"
+#include "validate/mesa_check.h"
+
+namespace sk {
+
+OutputOptions merged_outputs(const OutputOptions& m, const OutputOptions& c) {
+  OutputOptions o;
+  o.uniform_blocks = m.uniform_blocks || c.uniform_blocks;
+  o.strip = m.strip || c.strip;
+  o.reflection = m.reflection || c.reflection;
+  o.header = m.header || c.header;
+  o.vulkan = m.vulkan || c.vulkan;
+  return o;
+}
+
+namespace {
+
+std::vector<StageText> stage_texts(const ProgramBuild& pb) {
+  std::vector<StageText> st;
+  for (const auto& v : pb.stages)
+    st.push_back({v.stage, &v.text_plain, &v.map,
+                  v.dependencies.empty() ? pb.program : display_path(v.dependencies.front())});
+  return st;
+}
+
+bool strip_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa, std::vector<Diagnostic>* diags) {
+  std::vector<Variant> stripped;
+  for (const auto& v : pb.stages) {
+    StripOutcome so = strip_variant(v);
+    diags->insert(diags->end(), so.diags.begin(), so.diags.end());
+    if (!so.ok()) return false;
+    stripped.push_back(std::move(so.variant));
+  }
+  pb.full = std::move(pb.stages);
+  pb.stages = std::move(stripped);
+  // The stripped program is what ships: both validators see it again, and its SPIR-V is
+  // the one written.
+  std::vector<Diagnostic> d;
+  validate_program(pb, spirv, mesa, &d);
+  for (auto& x : d)
+    if (x.severity == Severity::Error) x.message = "stripped: " + x.message;
+  diags->insert(diags->end(), d.begin(), d.end());
+  return pb.glslang == Check::Pass && pb.mesa != Check::Fail;
+}
+
+}  // namespace
+
+void finish_program(ProgramBuild& pb, const OutputOptions& o, const Defines& defines, bool spirv,
+                    MesaValidator* mesa, std::vector<Diagnostic>* diags) {
+  if (o.strip && !strip_program(pb, spirv, mesa, diags)) return;
+  const std::string label = pb.stages.empty() ? pb.program : stage_texts(pb).back().label;
+  if (o.reflection || o.header) {
+    ReflectInput in;
+    in.program = pb.program;
+    in.target = pb.target;
+    in.stages = stage_texts(pb);
+    in.defines = defines;
+    in.macros = pb.stages.back().macros;
+    std::string err;
+    pb.reflection = reflect_program(in, &err);
+    if (!pb.reflection) {
+      diags->push_back({label, 0, 0, Severity::Error,
+                        fmt::format("reflection of program '{}' for target {}: {}", pb.program, pb.target.name(), err),
+                        "reflect"});
+      return;
+    }
+    if (pb.mesa == Check::Pass && mesa) pb.reflection->mesa = mesa->renderer();
+  }
+  if (o.vulkan && pb.target.vulkan_spirv() && pb.target.uniform_blocks())
+    glslang_vulkan_spirv(pb.target, stage_texts(pb), &pb.vulkan_spirv, diags);
+}
+
+std::vector<StageSize> stage_sizes(const PackageBuild& b) {
+  std::vector<StageSize> out;
+  auto lines = [](const std::string& t) { return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')); };
+  for (const auto& pb : b.programs) {
+    for (std::size_t s = 0; s < pb.stages.size(); ++s) {
+      const Variant& v = pb.stages[s];
+      const Variant& f = s < pb.full.size() ? pb.full[s] : v;
+      out.push_back({pb.program, pb.target.name(), stage_extension(v.stage), f.text.size(), lines(f.text),
+                     v.text.size(), lines(v.text)});
+    }
+  }
+  return out;
+}
+
+}  // namespace sk

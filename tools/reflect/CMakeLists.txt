@@ -1,0 +1,1 @@
+target_sources(shadekit_core PRIVATE reflect.cpp reflection_json.cpp std140.cpp)
