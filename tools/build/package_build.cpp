@@ -61,6 +61,14 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
                          "or pass --uniform-blocks",
                          "build"});
   if (!out.ok()) return out;
+  if (out.outputs.vulkan) {
+    bool any = false;
+    for (const auto& p : m.programs)
+      for (const auto& t : opts.targets.empty() ? m.targets_of(p) : opts.targets) any = any || t.vulkan_spirv();
+    if (!any)
+      out.diags.push_back({m.display, 0, 0, Severity::Warning,
+                           "no Vulkan SPIR-V is written: no target is a desktop core target from 420", "build"});
+  }
   SourceCache cache;
   std::vector<fs::path> inc = m.include_dirs;
   inc.insert(inc.end(), opts.include_dirs.begin(), opts.include_dirs.end());
