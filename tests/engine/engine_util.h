@@ -4,6 +4,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -21,8 +22,13 @@
 
 namespace sk::engine_test {
 
-inline const std::filesystem::path kRoot = SHADEKIT_SOURCE_DIR;
-inline const std::filesystem::path kOut = SHADEKIT_ENGINE_OUT;
+// Both overridable from the environment, to run the binary on another machine (a GPU's).
+inline std::filesystem::path env_path(const char* name, const char* fallback) {
+  const char* e = std::getenv(name);
+  return e && *e ? e : fallback;
+}
+inline const std::filesystem::path kRoot = env_path("SHADEKIT_SOURCE_DIR", SHADEKIT_SOURCE_DIR);
+inline const std::filesystem::path kOut = env_path("SHADEKIT_ENGINE_OUT", SHADEKIT_ENGINE_OUT);
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -48,7 +54,8 @@ inline std::vector<Target> block_targets() {
   return out;
 }
 
-// One context per kind, made once: OSMesa core 4.5 for core targets, EGL GLES 3.2 for ES.
+// One context per kind, made once: OSMesa core 4.5 for core targets, EGL GLES 3.2 for ES;
+// with SHADEKIT_EGL_DEVICE=N, both on EGL device N (an NVIDIA GPU, say).
 inline gl::Context* context_for(const Target& t) {
   static std::unique_ptr<gl::Context> core, es;
   std::unique_ptr<gl::Context>& c = t.es ? es : core;
@@ -61,6 +68,10 @@ inline gl::Context* context_for(const Target& t) {
       rq.minor = 2;
     } else {
       rq.profile = t.legacy_builtins() ? gl::Profile::Compatibility : gl::Profile::Core;
+    }
+    if (const char* d = std::getenv("SHADEKIT_EGL_DEVICE"); d && *d) {
+      rq.backend = gl::Backend::EGL;
+      rq.device = std::atoi(d);
     }
     std::string err;
     c = gl::create_context(rq, &err);
