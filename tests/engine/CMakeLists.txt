@@ -22,7 +22,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(engine_outputs DEPENDS ${engine_headers})
 
-shadekit_gtest(engine_tests SOURCES offsets_test.cpp render_test.cpp outputs_test.cpp LIBS shadekit_core)
+shadekit_gtest(engine_tests SOURCES offsets_test.cpp render_test.cpp outputs_test.cpp literal_test.cpp LIBS shadekit_core)
 add_dependencies(engine_tests engine_outputs)
 target_include_directories(engine_tests PRIVATE ${engine_out}/include)
 target_compile_definitions(engine_tests PRIVATE SHADEKIT_ENGINE_OUT="${engine_out}"
