@@ -149,6 +149,7 @@ std::optional<ProgramReflection> reflect_program(const ReflectInput& in, std::st
         m.array_stride = o.arrayStride;
         m.row_major = t.getQualifier().layoutMatrix == glslang::ElmRowMajor;
         m.matrix_stride = t.isMatrix() ? 16 : 0;  // std140: a matrix's columns (rows) at a vec4's stride
+        if (auto l = std140_layout(t, error)) m.size = t.isArray() ? m.array_stride * m.array_size : l->size;
         r.blocks[static_cast<std::size_t>(o.index)].members.push_back(std::move(m));
       } else if (t.getBasicType() == glslang::EbtSampler) {
         r.samplers.push_back({o.name, glsl_type_name(t), o.size > 0 ? o.size : 1, location_of(t)});

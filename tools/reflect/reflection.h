@@ -37,6 +37,7 @@ struct LayoutType::Field {
 struct ReflectedMember {  // one leaf of a block, as GL names it ("sk_LightSource[1].diffuse")
   std::string name, type;
   int offset = 0;
+  int size = 0;        // bytes it occupies under std140 (an array: stride x elements)
   int array_size = 1;  // elements (GL_UNIFORM_SIZE)
   int array_stride = 0, matrix_stride = 0;
   bool row_major = false;

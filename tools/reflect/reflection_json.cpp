@@ -42,7 +42,7 @@ std::string reflection_json(const ProgramReflection& r) {
   for (const auto& b : r.blocks) {
     json members = json::array();
     for (const auto& m : b.members)
-      members.push_back({{"name", m.name}, {"type", m.type}, {"offset", m.offset}, {"array_size", m.array_size},
+      members.push_back({{"name", m.name}, {"type", m.type}, {"offset", m.offset}, {"size", m.size}, {"array_size", m.array_size},
                          {"array_stride", m.array_stride}, {"matrix_stride", m.matrix_stride},
                          {"row_major", m.row_major}});
     blocks.push_back({{"name", b.name}, {"layout", "std140"}, {"binding", b.binding},
