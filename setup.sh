@@ -53,7 +53,9 @@ SANITIZED=(-DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DSHADEKIT_SANIT
 
 case "$MODE" in
   build)
-    configure_and_build build "${PLAIN[@]}"
+    # The main job needs the shadekit binary alone, not the test binaries (./setup.sh test).
+    cmake -S . -B build -G Ninja "${PLAIN[@]}" >/dev/null
+    cmake --build build -j "$JOBS" --target shadekit
     ./build/tools/cli/shadekit build --manifest manifest.toml --out out --depfile
     ;;
   test)

@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 
+#include "build/parallel_build.h"
 #include "build/program_outputs.h"
 #include "common/source_file.h"
+#include "gl/context.h"
 #include "validate/glslang_check.h"
 #include "validate/mesa_check.h"
 
@@ -38,6 +42,7 @@ void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Di
   pb.mesa = mo.status;
   pb.mesa_note = mo.note;
   pb.nir_instructions = mo.nir_instructions;
+  if (!mo.renderer.empty()) pb.mesa_renderer = mo.renderer;
   diags->insert(diags->end(), mo.diags.begin(), mo.diags.end());
   if (mo.status == Check::Skipped) return;
   if ((pb.glslang == Check::Pass) != (mo.status == Check::Pass)) {
@@ -69,43 +74,57 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
       out.diags.push_back({m.display, 0, 0, Severity::Warning,
                            "no Vulkan SPIR-V is written: no target is a desktop core target from 420", "build"});
   }
+  // The jobs in manifest order: each program for each of its targets.
+  std::vector<BuildJob> jobs;
+  std::vector<Target> targets;  // every target, in the order first met
+  for (const auto& p : m.programs)
+    for (const auto& t : opts.targets.empty() ? m.targets_of(p) : opts.targets) {
+      if (std::find(targets.begin(), targets.end(), t) == targets.end()) targets.push_back(t);
+      jobs.emplace_back();
+      jobs.back().pb.program = p.name;
+      jobs.back().pb.target = t;
+    }
+  // A process that has a GL context validates with Mesa in process (mesa_check.h): one thread.
+  bool parallel = opts.jobs > 1 && jobs.size() > 1 && !(opts.mesa && gl::process_has_context());
+  std::optional<ParallelBuild> workers;
+  if (parallel) workers.emplace(opts.jobs, targets, opts.spirv, out.outputs, opts.mesa);
   SourceCache cache;
   std::vector<fs::path> inc = m.include_dirs;
   inc.insert(inc.end(), opts.include_dirs.begin(), opts.include_dirs.end());
+  std::size_t next = 0;
   for (const auto& p : m.programs) {
-    const auto& targets = opts.targets.empty() ? m.targets_of(p) : opts.targets;
-    for (const auto& t : targets) {
+    const auto& targets_of = opts.targets.empty() ? m.targets_of(p) : opts.targets;
+    for (const auto& t : targets_of) {
+      BuildJob& j = jobs[next++];
       auto start = std::chrono::steady_clock::now();
-      ProgramBuild pb;
-      pb.program = p.name;
-      pb.target = t;
-      Defines defs = m.defines;
-      defs.insert(defs.end(), p.defines.begin(), p.defines.end());
-      defs.insert(defs.end(), opts.defines.begin(), opts.defines.end());
-      bool generated = true;
+      j.defines = m.defines;
+      j.defines.insert(j.defines.end(), p.defines.begin(), p.defines.end());
+      j.defines.insert(j.defines.end(), opts.defines.begin(), opts.defines.end());
+      j.generated = true;
       for (int s = 0; s < 2; ++s) {
         VariantRequest rq;
         rq.stage = s == 0 ? Stage::Vertex : Stage::Fragment;
         rq.source = s == 0 ? p.vertex : p.fragment;
         rq.target = t;
         rq.include_dirs = inc;
-        rq.defines = defs;
+        rq.defines = j.defines;
         rq.cache = &cache;
         rq.uniform_blocks = out.outputs.uniform_blocks;
-        pb.stages.push_back(generate_variant(rq));
-        const auto& d = pb.stages.back().diags;
-        out.diags.insert(out.diags.end(), d.begin(), d.end());
-        generated = generated && !has_errors(d);
+        j.pb.stages.push_back(generate_variant(rq));
+        const auto& d = j.pb.stages.back().diags;
+        j.diags.insert(j.diags.end(), d.begin(), d.end());
+        j.generated = j.generated && !has_errors(d);
       }
-      if (generated) {
-        validate_program(pb, opts.spirv, opts.mesa, &out.diags);
-        if (pb.glslang == Check::Pass && pb.mesa != Check::Fail)
-          finish_program(pb, out.outputs, defs, opts.spirv, opts.mesa, &out.diags);
-      }
-      pb.milliseconds =
+      j.generate_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      out.programs.push_back(std::move(pb));
+      if (!parallel) run_build_job(j, opts.spirv, out.outputs, opts.mesa);
     }
+  }
+  if (workers) workers->run(jobs);
+  for (auto& j : jobs) {
+    out.diags.insert(out.diags.end(), j.diags.begin(), j.diags.end());
+    if (!j.pb.mesa_renderer.empty()) out.mesa_renderer = j.pb.mesa_renderer;
+    out.programs.push_back(std::move(j.pb));
   }
   return out;
 }

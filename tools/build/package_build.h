@@ -24,6 +24,10 @@ struct BuildOptions {
   bool spirv = false;
   OutputOptions outputs;          // or-ed with the manifest's [build] settings
   MesaValidator* mesa = nullptr;  // null: glslang only
+  // Programs validated (and their outputs made) at once, on as many threads, which share
+  // `mesa`. 1: one after the other. The result is the same whatever the count
+  // (build/parallel_build.h).
+  int jobs = 1;
 };
 
 struct ProgramBuild {
@@ -38,6 +42,7 @@ struct ProgramBuild {
   std::vector<std::vector<std::uint32_t>> vulkan_spirv;  // per stage, Vulkan 1.0
   std::optional<ProgramReflection> reflection;
   std::vector<long> nir_instructions;  // per stage, when Mesa counted them (MesaOptions::count_nir)
+  std::string mesa_renderer;  // the Mesa context that validated it last; empty if none
   double milliseconds = 0;
 };
 
@@ -46,6 +51,9 @@ struct PackageBuild {
   OutputOptions outputs;  // what write_package writes besides the stages
   std::vector<ProgramBuild> programs;
   std::vector<Diagnostic> diags;
+  // The Mesa context of the last program (in the order above) that Mesa compiled: what the
+  // validator's renderer() says after a build on one thread.
+  std::string mesa_renderer;
   bool ok() const { return !has_errors(diags); }
 };
 

@@ -72,7 +72,8 @@ void finish_program(ProgramBuild& pb, const OutputOptions& o, const Defines& def
                         "reflect"});
       return;
     }
-    if (pb.mesa == Check::Pass && mesa) pb.reflection->mesa = mesa->renderer();
+    // This program's own context: a validator shared by threads may have moved on since.
+    if (pb.mesa == Check::Pass && mesa) pb.reflection->mesa = pb.mesa_renderer;
   }
   if (o.vulkan && pb.target.vulkan_spirv() && pb.target.uniform_blocks())
     glslang_vulkan_spirv(pb.target, stage_texts(pb), &pb.vulkan_spirv, diags);

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "build/package_build.h"
 #include "build/program_outputs.h"
@@ -28,6 +29,7 @@ struct BuildArgs {
   std::string scene;  // --scene: build a scene's specialized programs (tools/scene)
   std::string cost = "auto";  // --cost: how formulation costs are measured
   bool bake_constants = false;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // -j
 };
 
 void print_table(const PackageBuild& b, const std::vector<Target>& targets, bool mesa) {
@@ -86,6 +88,9 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--header", args->outputs.header, "Write include/<program>.h, a C++17 header (docs/engine-outputs.md)");
   cmd->add_flag("--vulkan", args->outputs.vulkan,
                 "Also write <program>.<stage>.vk.spv, SPIR-V for Vulkan 1.0, for core targets >= 420 (needs uniform blocks)");
+  cmd->add_option("-j,--jobs", args->jobs, "Programs validated at once (default: the core count; 1: one at a time)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--scene", args->scene, "Build the specialized programs of a scene.toml (docs/scenes.md)");
   cmd->add_flag("--bake-constants", args->bake_constants, "With --scene: fold fixed parameter values in as constants");
   cmd->add_option("--cost", args->cost,
@@ -138,6 +143,7 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
     for (const auto& i : args->includes) o.include_dirs.push_back(fs::absolute(i));
     o.spirv = args->spirv || m.spirv;
     o.outputs = args->outputs;
+    o.jobs = args->jobs;
     std::unique_ptr<MesaValidator> mesa;
     if (!args->no_mesa) {
       mesa = std::make_unique<MesaValidator>();
@@ -170,7 +176,7 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       print_diagnostics(b.diags, common.format);
       print_table(b, targets, mesa != nullptr);
       if (b.ok() && b.outputs.strip) print_sizes(b);
-      if (mesa && !mesa->renderer().empty()) std::cout << "Mesa: " << mesa->renderer() << "\n";
+      if (mesa && !b.mesa_renderer.empty()) std::cout << "Mesa: " << b.mesa_renderer << "\n";
       std::cout << (wrote ? fmt::format("wrote {}/\n", args->out)
                           : std::string("nothing written (errors above)\n"));
     }

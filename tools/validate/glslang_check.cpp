@@ -22,7 +22,6 @@ struct ProcessInit {
   ~ProcessInit() { glslang::FinalizeProcess(); }
 };
 
-
 void ensure_init() { glslang_init(); }
 
 EShLanguage language(Stage s) { return s == Stage::Vertex ? EShLangVertex : EShLangFragment; }
@@ -36,7 +35,7 @@ struct Built {
   bool parsed = true, linked = false;
 };
 
-enum class Rules { Plain, OpenGL, Vulkan };
+using Rules = GlslangRules;
 
 Built build(const Target& t, const std::vector<StageText>& stages, Rules rules,
             std::vector<Diagnostic>* diags) {
@@ -93,6 +92,11 @@ Built build(const Target& t, const std::vector<StageText>& stages, Rules rules,
 }  // namespace
 
 void glslang_init() { static ProcessInit init; }
+
+void glslang_prepare(const Target& t, GlslangRules rules) {
+  const std::string text = t.version_line() + "\nvoid main() {}\n";
+  build(t, {StageText{Stage::Vertex, &text, nullptr, "<prepare>"}}, rules, nullptr);
+}
 
 GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& stages,
                                 bool want_spirv) {

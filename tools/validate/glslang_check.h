@@ -30,9 +30,22 @@ struct GlslangOutcome {
 };
 
 // glslang::InitializeProcess once per process (FinalizeProcess at exit).
+//
+// Threads: every function here may be called from several threads at once. Each call makes
+// its own TShader and TProgram, and glslang 12 keeps its pool allocator per thread (set by
+// each parse and link, so SPIR-V is generated on the thread that linked). What glslang shares
+// between threads is the table of built-ins per version, profile and SPIR-V client: built on
+// the first parse of each under one process-wide lock, which serializes those first parses
+// (the larger part of a build's glslang time) whatever the thread count.
 void glslang_init();
 
-// Thread-compatible: call from one thread at a time.
+// Which built-in table a parse needs: plain validation, SPIR-V for OpenGL, SPIR-V for Vulkan.
+enum class GlslangRules { Plain, OpenGL, Vulkan };
+
+// Builds glslang's built-in table for one target and rules now (a parse of an empty main), so
+// that a thread can prepare the tables the later parses of other threads will use.
+void glslang_prepare(const Target& t, GlslangRules rules);
+
 GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& stages,
                                 bool want_spirv);
 

@@ -118,8 +118,9 @@ bool decode_raw(const Message& m, MesaRaw* r) {
   return true;
 }
 
-[[noreturn]] void child_main(int fd, bool count_nir) {
+[[noreturn]] void child_main(int fd, bool count_nir, const std::vector<Target>& prepare) {
   MesaWorker worker(count_nir);
+  for (const Target& t : prepare) worker.prepare(t);
   for (Message rq;;) {
     bool timed_out = false;
     if (!recv_message(fd, &rq, std::nullopt, &timed_out) || rq.empty() || rq.size() % 2 == 0) _exit(0);
@@ -146,10 +147,10 @@ struct MesaValidator::Child {
     fd = -1;
     if (pid <= 0) return;
     if (kill_now) kill(pid, SIGKILL);
-    for (int i = 0; i < 200; ++i) {  // up to 2 s, then kill
-      int st = 0;
+    for (int i = 0; i < 2000; ++i) {  // up to 2 s, then kill; polled by the millisecond, as
+      int st = 0;                      // a child that reads the end of its stream exits at once
       if (waitpid(pid, &st, WNOHANG) == pid) return void(pid = -1);
-      usleep(10000);
+      usleep(1000);
     }
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
@@ -161,11 +162,50 @@ struct MesaValidator::Child {
 MesaValidator::MesaValidator(MesaOptions o) : options_(o) {}
 MesaValidator::~MesaValidator() = default;
 
-bool MesaValidator::isolated() const { return !child_ || !child_->in_process; }
+bool MesaValidator::isolated() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !child_ || !child_->in_process;
+}
 
-int MesaValidator::worker_pid() const { return child_ ? static_cast<int>(child_->pid) : -1; }
+int MesaValidator::worker_pid() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return child_ ? static_cast<int>(child_->pid) : -1;
+}
+
+bool MesaValidator::start(std::string* why, const std::vector<Target>& prepare) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return start_locked(why, prepare);
+}
+
+bool MesaValidator::start_locked(std::string* why, const std::vector<Target>& prepare) {
+  if (!child_) child_ = std::make_unique<Child>();
+  Child& c = *child_;
+  if (!c.in_process && c.pid < 0 && gl::process_has_context()) c.in_process = std::make_unique<MesaWorker>(false);
+  if (c.in_process || c.pid >= 0) return true;
+  int sv[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+    *why = fmt::format("cannot start the Mesa validator ({})", std::strerror(errno));
+    return false;
+  }
+  std::fflush(nullptr);
+  pid_t pid = fork();
+  if (pid == 0) {
+    close(sv[0]);
+    child_main(sv[1], options_.count_nir, prepare);
+  }
+  close(sv[1]);
+  if (pid < 0) {
+    close(sv[0]);
+    *why = fmt::format("cannot start the Mesa validator ({})", std::strerror(errno));
+    return false;
+  }
+  c.pid = pid;
+  c.fd = sv[0];
+  return true;
+}
 
 MesaOutcome MesaValidator::validate(const Target& t, const std::vector<StageText>& stages) {
+  std::lock_guard<std::mutex> lock(mutex_);
   MesaOutcome out;
   std::vector<MesaStage> ms;
   for (const auto& st : stages) ms.push_back({st.stage, *st.text});
@@ -176,27 +216,7 @@ MesaOutcome MesaValidator::validate(const Target& t, const std::vector<StageText
   if (c.in_process) {
     raw = c.in_process->compile(t, ms);
   } else {
-    if (c.pid < 0) {
-      int sv[2];
-      if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
-        out.note = fmt::format("cannot start the Mesa validator ({})", std::strerror(errno));
-        return out;
-      }
-      std::fflush(nullptr);
-      pid_t pid = fork();
-      if (pid == 0) {
-        close(sv[0]);
-        child_main(sv[1], options_.count_nir);
-      }
-      close(sv[1]);
-      if (pid < 0) {
-        close(sv[0]);
-        out.note = fmt::format("cannot start the Mesa validator ({})", std::strerror(errno));
-        return out;
-      }
-      c.pid = pid;
-      c.fd = sv[0];
-    }
+    if (c.pid < 0 && !start_locked(&out.note, {})) return out;
     Message reply;
     bool timed_out = false;
     auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long long>(options_.timeout_seconds * 1000));
@@ -214,6 +234,7 @@ MesaOutcome MesaValidator::validate(const Target& t, const std::vector<StageText
   out.nir_instructions = raw.nir_instructions;
   out.note = raw.note;
   if (!raw.renderer.empty()) renderer_ = raw.renderer;
+  out.renderer = raw.renderer;
   if (raw.status == Check::Skipped) return out;
   for (std::size_t i = 0; i < stages.size() && i < raw.compile_logs.size(); ++i) {
     auto d = parse_mesa_log(raw.compile_logs[i], stages[i].map, stages[i].label);

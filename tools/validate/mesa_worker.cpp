@@ -123,6 +123,11 @@ gl::Context* MesaWorker::context_for(const Target& t, std::string* why) {
   return slot.ctx.get();
 }
 
+void MesaWorker::prepare(const Target& t) {
+  std::string why;
+  if (t.es || t.version <= kMesaMaxDesktopGlsl) context_for(t, &why);  // a failure shows on compile
+}
+
 MesaRaw MesaWorker::compile(const Target& t, const std::vector<MesaStage>& stages) {
   MesaRaw out;
   out.nir_instructions.assign(stages.size(), -1);

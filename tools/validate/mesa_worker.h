@@ -38,6 +38,8 @@ class MesaWorker {
   explicit MesaWorker(bool count_nir);
   ~MesaWorker();
   MesaRaw compile(const Target& t, const std::vector<MesaStage>& stages);
+  // Makes the context that compiles target t now (ahead of the first compile for it).
+  void prepare(const Target& t);
 
  private:
   struct Slot {
