@@ -17,6 +17,7 @@
 #include "bench/runner_bench.h"
 #include "bench/uber_bench.h"
 #include "bench/toolchain_bench.h"
+#include "bench/watch_bench.h"
 #include "cli/commands.h"
 
 namespace sk::cli {
@@ -249,6 +250,19 @@ void add_bench(CLI::App& app, Common&, int* exit_code) {
     RunnerBenchResult r = bench_runner(ra->cases, ra->repeat, ra->target, o);
     std::cout << r.report();
     *exit_code = r.median_seconds > 0 ? 0 : 1;
+  });
+
+  auto wa = std::make_shared<WatchBenchOptions>();
+  CLI::App* wt = bench->add_subcommand("watch", "File save to rebuilt sources through the watcher (shadekit::Watcher)");
+  wt->add_option("--manifest", wa->manifest, "Package copied to a temporary folder (with its glsl/)")->capture_default_str();
+  wt->add_option("--saves", wa->saves, "Timed saves per module")->capture_default_str()->check(CLI::Range(1, 1000));
+  wt->add_option("--module", wa->modules, "Modules saved, under glsl/ (default: shadekit/lambert.glsl shadekit/common.glsl)");
+  wt->add_option("--target", wa->targets, "Targets rebuilt (default: each program's)");
+  wt->add_flag("--no-reflection", [wa](std::int64_t) { wa->reflection = false; }, "Rebuild without reflecting");
+  wt->callback([wa, exit_code] {
+    WatchBenchResult r = bench_watch(*wa);
+    std::cout << r.report();
+    *exit_code = r.error.empty() ? 0 : 1;
   });
 }
 

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "scene/report.h"
 #include "validate/mesa_check.h"
+#include "watch/build_watch.h"
 
 namespace sk::cli {
 
@@ -30,6 +31,7 @@ struct BuildArgs {
   std::string cost = "auto";  // --cost: how formulation costs are measured
   bool bake_constants = false;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // -j
+  bool watch = false;  // --watch: rebuild what an edit affects until interrupted (watch/build_watch.h)
 };
 
 void print_table(const PackageBuild& b, const std::vector<Target>& targets, bool mesa) {
@@ -88,6 +90,8 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--header", args->outputs.header, "Write include/<program>.h, a C++17 header (docs/engine-outputs.md)");
   cmd->add_flag("--vulkan", args->outputs.vulkan,
                 "Also write <program>.<stage>.vk.spv, SPIR-V for Vulkan 1.0, for core targets >= 420 (needs uniform blocks)");
+  cmd->add_flag("--watch", args->watch,
+                "After building, rebuild the programs an edit affects, until SIGINT/SIGTERM (docs/api.md)");
   cmd->add_option("-j,--jobs", args->jobs, "Programs validated at once (default: the core count; 1: one at a time)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -149,6 +153,7 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       mesa = std::make_unique<MesaValidator>();
       o.mesa = mesa.get();
     }
+    if (args->watch) install_stop_signals();  // before anything is written
     PackageBuild b = build_package(m, o);
     std::string err;
     bool wrote = b.ok() && write_package(b, args->out, args->depfile, &err);
@@ -181,6 +186,8 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
                           : std::string("nothing written (errors above)\n"));
     }
     *exit_code = wrote ? exit_code_for(b.diags) : 1;
+    if (args->watch)
+      *exit_code = run_build_watch(m, o, {args->manifest, args->out, args->depfile, common.format == Format::Json});
   });
 }
 

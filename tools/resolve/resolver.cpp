@@ -21,6 +21,16 @@ const SourceFile* SourceCache::get(const fs::path& absolute, Diagnostic* err) {
   return it->second.first.get();
 }
 
+void SourceCache::add(SourceFile file) {
+  fs::path p = file.path;
+  files_[p] = {std::make_unique<SourceFile>(std::move(file)), Diagnostic{}};
+}
+
+bool SourceCache::contains(const fs::path& absolute) const {
+  auto it = files_.find(absolute);
+  return it != files_.end() && it->second.first;
+}
+
 namespace {
 
 // Removes comments from one line, carrying /* */ state across lines, so a commented-out
@@ -93,7 +103,7 @@ class Resolver {
     dirs.insert(dirs.end(), opts_.include_dirs.begin(), opts_.include_dirs.end());
     for (const auto& d : dirs) {
       fs::path p = fs::absolute(d / name, ec).lexically_normal();
-      if (fs::is_regular_file(p, ec)) return p;
+      if (cache_->contains(p) || fs::is_regular_file(p, ec)) return p;
     }
     return std::nullopt;
   }

@@ -18,6 +18,11 @@ class SourceCache {
  public:
   // Returns the file or null with *err set. Failures are cached too.
   const SourceFile* get(const std::filesystem::path& absolute, Diagnostic* err);
+  // Pre-fills the cache with a file that need not exist on disk (the run-time API's
+  // in-memory sources): get() returns it and the include search finds it.
+  void add(SourceFile file);
+  // Whether the cache holds a readable file at this path (pre-filled or read before).
+  bool contains(const std::filesystem::path& absolute) const;
 
  private:
   std::map<std::filesystem::path, std::pair<std::unique_ptr<SourceFile>, Diagnostic>> files_;
