@@ -45,9 +45,11 @@ int run_build_watch(const Manifest& m, const BuildOptions& o, const BuildWatchOp
     if (!watcher.error().empty()) std::cerr << "shadekit: --watch: " << watcher.error() << "\n";
     return 2;
   }
-  std::cout << fmt::format("watching {} files for {} programs (Ctrl-C stops)\n", watcher.watched_files().size(),
-                           m.programs.size())
-            << std::flush;
+  // With --format json stdout carries only the JSON objects; the summary lines go to stderr.
+  std::ostream& info = w.json ? std::cerr : std::cout;
+  info << fmt::format("watching {} files for {} programs (Ctrl-C stops)\n", watcher.watched_files().size(),
+                      m.programs.size())
+       << std::flush;
   while (!stop_requested()) {
     auto u = watcher.wait(250);
     if (!u || stop_requested()) continue;
@@ -61,7 +63,7 @@ int run_build_watch(const Manifest& m, const BuildOptions& o, const BuildWatchOp
     bool wrote = b.ok() && write_package(b, w.out, w.depfile, &err);
     if (b.ok() && !wrote) b.diags.push_back({"", 0, 0, Severity::Error, err, "output"});
     if (w.json) {
-      std::cout << format_json(b.diags) << "\n";
+      std::cout << format_json(b.diags) << "\n" << std::flush;
     } else {
       for (const auto& d : b.diags) std::cerr << format_gcc(d) << "\n";
     }
@@ -71,11 +73,11 @@ int run_build_watch(const Manifest& m, const BuildOptions& o, const BuildWatchOp
     for (const auto& pb : b.programs) failed += pb.glslang != Check::Pass || pb.mesa == Check::Fail;
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cerr << std::flush;
-    std::cout << fmt::format("rebuilt {} ({} program x target, {} failed, {:.0f} ms): {}\n", names, b.programs.size(),
-                             failed, ms, wrote ? fmt::format("wrote {}/", w.out.string()) : std::string("nothing written"))
-              << std::flush;
+    info << fmt::format("rebuilt {} ({} program x target, {} failed, {:.0f} ms): {}\n", names, b.programs.size(),
+                        failed, ms, wrote ? fmt::format("wrote {}/", w.out.string()) : std::string("nothing written"))
+         << std::flush;
   }
-  std::cout << "stopped\n" << std::flush;
+  info << "stopped\n" << std::flush;
   return 0;
 }
 
