@@ -34,6 +34,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(tools)
+# cmake --install, the CMake package (find_package(shadekit)) and cpack -G DEB: docs/cmake.md.
+include(cmake/shadekitInstall.cmake)
 if(SHADEKIT_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -18,7 +18,7 @@ PACKAGES=(
 # Only the test suite needs these: clang++ compiles the generated C++ headers beside g++,
 # Debian's python3-jsonschema checks the reflection JSON against its schema, and Chromium
 # compiles the ES variants in WebGL 1 and WebGL 2 (ANGLE on SwiftShader).
-TEST_PACKAGES=(clang python3-jsonschema chromium)
+TEST_PACKAGES=(clang python3-jsonschema chromium dpkg-dev file)  # dpkg-dev, file: cpack -G DEB (dpkg-shlibdeps; file finds the ELF files)
 [ "${1:-build}" = "test" ] && PACKAGES+=("${TEST_PACKAGES[@]}")
 
 missing=()
