@@ -11,6 +11,8 @@
 #     [HEADER] [REFLECTION] [STRIP] [SPIRV] [VULKAN] [UNIFORM_BLOCKS]
 #                                outputs, or-ed with the manifest's [build] keys
 #     [NO_MESA]                  validate with glslang only (--no-mesa)
+#     [JOBS <n>]                 --jobs: a program's targets validated at once (default: the
+#                                tool's, the core count)
 #     [OUTPUTS_VAR <var>])       set <var> to every file the build writes
 #
 # One custom command per program, with the program's depfile DIR/<program>.d: an edited
@@ -225,7 +227,7 @@ endfunction()
 
 function(shadekit_add_shaders target)
   cmake_parse_arguments(PARSE_ARGV 1 SK "HEADER;REFLECTION;STRIP;SPIRV;VULKAN;UNIFORM_BLOCKS;NO_MESA"
-                        "MANIFEST;OUTPUT_DIR;OUTPUTS_VAR" "PROGRAMS;TARGETS;DEFINES;INCLUDE_DIRS")
+                        "MANIFEST;OUTPUT_DIR;OUTPUTS_VAR;JOBS" "PROGRAMS;TARGETS;DEFINES;INCLUDE_DIRS")
   if(SK_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "shadekit_add_shaders: unknown arguments: ${SK_UNPARSED_ARGUMENTS}")
   endif()
@@ -310,6 +312,9 @@ function(shadekit_add_shaders target)
       list(APPEND args ${flag})
     endif()
   endforeach()
+  if(SK_JOBS)
+    list(APPEND args --jobs ${SK_JOBS})
+  endif()
   foreach(t IN LISTS SK_TARGETS)
     list(APPEND args --target ${t})
   endforeach()

@@ -38,11 +38,15 @@ prefix=$tmp/prefix
 pkg=$tmp/pkg
 b=$tmp/build
 out=$b/shadekit/consumer
-if ! cmake --install "$build_tree" --prefix "$prefix" >"$tmp/install.log" 2>&1; then
+# Installed in one folder, used from another: the package must be relocatable.
+if ! cmake --install "$build_tree" --prefix "$tmp/staged" >"$tmp/install.log" 2>&1; then
   cat "$tmp/install.log"
   fail "cmake --install $build_tree"
   finish
 fi
+mv "$tmp/staged" "$prefix"
+check "the installed package names no build or staging folder" \
+  not grep -rqs -e "$build_tree" -e "$tmp/staged" "$prefix/lib/cmake/shadekit"
 cp -r "$prefix/share/shadekit" "$pkg"
 chmod -R u+w "$pkg"
 

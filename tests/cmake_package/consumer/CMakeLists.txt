@@ -9,8 +9,9 @@ set(CONSUMER_MANIFEST "${SHADEKIT_MANIFEST}" CACHE FILEPATH "The shadekit manife
 
 add_executable(consumer main.cpp)
 target_compile_features(consumer PRIVATE cxx_std_17)
-# Glslang only and three targets: what the test asserts is the build's dependency graph.
-shadekit_add_shaders(consumer MANIFEST "${CONSUMER_MANIFEST}" TARGETS 120 450 300es HEADER NO_MESA
+# Glslang only, three targets, one thread a command: what the test asserts is the build's
+# dependency graph.
+shadekit_add_shaders(consumer MANIFEST "${CONSUMER_MANIFEST}" TARGETS 120 450 300es HEADER NO_MESA JOBS 1
                      OUTPUTS_VAR consumer_outputs)
 list(JOIN consumer_outputs "\n" text)
 file(WRITE "${CMAKE_BINARY_DIR}/outputs.txt" "${text}\n")

@@ -1,0 +1,75 @@
+# cmake -DFUNCTIONS=cmake/shadekitFunctions.cmake -DFIXTURE=fixture/manifest.toml -P manifest_parse_test.cmake
+# The manifest reader of shadekit_add_shaders on the TOML forms docs/manifest.md allows, and the
+# list of files it expects a program to write.
+include("${FUNCTIONS}")
+set(passed 0)
+set(failed 0)
+# Functions, not macros: their arguments are not parsed again.
+function(_record ok what detail)
+  if(ok)
+    math(EXPR n "${passed} + 1")
+    set(passed ${n} PARENT_SCOPE)
+    message("ok   ${what}")
+  else()
+    math(EXPR n "${failed} + 1")
+    set(failed ${n} PARENT_SCOPE)
+    message("FAIL ${what}: ${detail}")
+  endif()
+endfunction()
+macro(_propagate)
+  set(passed ${passed} PARENT_SCOPE)
+  set(failed ${failed} PARENT_SCOPE)
+endmacro()
+function(expect what actual expected)
+  if(actual STREQUAL expected)
+    _record(TRUE "${what}" "")
+  else()
+    _record(FALSE "${what}" "got '${actual}', expected '${expected}'")
+  endif()
+  _propagate()
+endfunction()
+function(expect_contains what text fragment)
+  string(FIND "${text}" "${fragment}" at)
+  if(at GREATER_EQUAL 0)
+    _record(TRUE "${what}" "")
+  else()
+    _record(FALSE "${what}" "no '${fragment}' in:\n${text}")
+  endif()
+  _propagate()
+endfunction()
+
+get_filename_component(dir "${FIXTURE}" DIRECTORY)
+_shadekit_read_manifest("${FIXTURE}" M)
+expect("programs in manifest order" "${M_PROGRAMS}" "first;second-one")
+expect("[build] targets over two lines" "${M_TARGETS}" "120;450")
+expect("[build] switches" "${M_SPIRV}${M_UNIFORM_BLOCKS}${M_VULKAN}${M_HEADER}${M_REFLECTION}${M_STRIP}"
+       "TRUETRUETRUEFALSETRUEFALSE")
+expect("a program without targets" "${M_PROGRAM_first_TARGETS}" "")
+expect("a program's own targets" "${M_PROGRAM_second-one_TARGETS}" "330compat;300es")
+expect("sources made absolute (basic and literal strings)" "${M_PROGRAM_first_SOURCES}"
+       "${dir}/glsl/a.vert;${dir}/glsl/a.frag")
+expect("an absolute source kept" "${M_PROGRAM_second-one_SOURCES}" "/abs/b.vert;${dir}/glsl/b.frag")
+expect_contains("a relative include dir made absolute" "${M_COMMON}" "include_dirs = [\n  \"${dir}/glsl\",")
+expect_contains("an absolute include dir kept" "${M_COMMON}" "\n  '/opt/abs',   # absolute: kept\n]\n")
+expect_contains("semicolons, brackets and backslashes kept" "${M_COMMON}"
+                "description = \"semicolons; [brackets] and a backslash \\\\ in a string\"")
+expect_contains("[lint] stays in the common part" "${M_COMMON}" "[lint]\nrules = ")
+expect_contains("[program.defines] stays with its program" "${M_PROGRAM_second-one}" "[program.defines]\nSK_X = 1")
+expect_contains("a program's text starts at its header" "${M_PROGRAM_first}" "[[program]]\nname = \"first\"")
+string(FIND "${M_COMMON}" "program" at)
+expect("the common part names no program" "${at}" "-1")
+
+_shadekit_program_outputs(/o second-one "330compat;300es" TRUE TRUE TRUE FALSE files)
+expect("outputs: .spv from 3.30 (compat too, not ES), .vk.spv only on core >= 4.20, reflection"
+       "${files}"
+       "/o/330compat/second-one.vert;/o/330compat/second-one.vert.map.json;/o/330compat/second-one.vert.spv;/o/330compat/second-one.frag;/o/330compat/second-one.frag.map.json;/o/330compat/second-one.frag.spv;/o/330compat/second-one.reflect.json;/o/300es/second-one.vert;/o/300es/second-one.vert.map.json;/o/300es/second-one.frag;/o/300es/second-one.frag.map.json;/o/300es/second-one.reflect.json")
+_shadekit_program_outputs(/o p "420;450compat" FALSE TRUE FALSE TRUE files)
+expect("outputs: .vk.spv on 420 core, not 450compat; the header last"
+       "${files}"
+       "/o/420/p.vert;/o/420/p.vert.map.json;/o/420/p.vert.vk.spv;/o/420/p.frag;/o/420/p.frag.map.json;/o/420/p.frag.vk.spv;/o/450compat/p.vert;/o/450compat/p.vert.map.json;/o/450compat/p.frag;/o/450compat/p.frag.map.json;/o/include/p.h")
+expect("byproducts: the stage depfiles" "${files_BYPRODUCTS}" "/o/420/p.vert.d;/o/420/p.frag.d;/o/450compat/p.vert.d;/o/450compat/p.frag.d")
+
+message("${passed} passed, ${failed} failed")
+if(failed)
+  message(FATAL_ERROR "manifest_parse_test: ${failed} failed")
+endif()
