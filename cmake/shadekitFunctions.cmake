@@ -25,9 +25,15 @@ cmake_policy(PUSH)
 # absolute depfile paths (CMP0116) as CMake 3.25 has them, whatever the caller's policies.
 cmake_policy(VERSION 3.25)
 
-set(_SHADEKIT_KNOWN_TARGETS 120 150 150compat 330 330compat 400 400compat 410 410compat 420 420compat
-    430 430compat 440 440compat 450 450compat 460 460compat 100es 300es 310es 320es)
-set(_SHADEKIT_DEFAULT_TARGETS 120 330 450 100es 300es)
+# The targets the tool knows and its default list (tools/common/target.cpp, manifest.cpp), as
+# functions: variables set here would not reach folders beside the one that included this.
+function(_shadekit_known_targets out)
+  set(${out} 120 150 150compat 330 330compat 400 400compat 410 410compat 420 420compat 430 430compat 440
+      440compat 450 450compat 460 460compat 100es 300es 310es 320es PARENT_SCOPE)
+endfunction()
+function(_shadekit_default_targets out)
+  set(${out} 120 330 450 100es 300es PARENT_SCOPE)
+endfunction()
 
 # Values of the manifest's simple keys, read with regular expressions on one section's text
 # ("\n"-separated lines): key = "string" | 'string' | true | false | [ "a", 'b', ... ].
@@ -148,7 +154,7 @@ function(_shadekit_read_manifest manifest p)
 
   _shadekit_toml_array("${build}" targets bt)
   if(NOT bt_FOUND)
-    set(bt ${_SHADEKIT_DEFAULT_TARGETS})
+    _shadekit_default_targets(bt)
   endif()
   set(${p}_TARGETS "${bt}" PARENT_SCOPE)
   foreach(key spirv uniform_blocks strip reflection header vulkan)
@@ -274,9 +280,10 @@ function(shadekit_add_shaders target)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${manifest}")
   _shadekit_read_manifest("${manifest}" M)
 
+  _shadekit_known_targets(known)
   foreach(t IN LISTS SK_TARGETS)
-    if(NOT t IN_LIST _SHADEKIT_KNOWN_TARGETS)
-      message(FATAL_ERROR "shadekit_add_shaders: unknown target '${t}' (known: ${_SHADEKIT_KNOWN_TARGETS})")
+    if(NOT t IN_LIST known)
+      message(FATAL_ERROR "shadekit_add_shaders: unknown target '${t}' (known: ${known})")
     endif()
   endforeach()
   set(programs ${M_PROGRAMS})
