@@ -91,6 +91,19 @@ fi
 pass "apt-get install ./$(basename "$deb")"
 check "dpkg -L shadekit lists the CMake package" bash -c 'dpkg -L shadekit | grep -qx /usr/lib/cmake/shadekit/shadekitConfig.cmake'
 check "the installed shadekit is on the PATH at /usr/bin/shadekit" test "$(command -v shadekit)" = /usr/bin/shadekit
+# find_package from the system prefix, no CMAKE_PREFIX_PATH; the version file's rule for 0.x.
+find_in() {  # folder, version asked for
+  mkdir -p "$tmp/$1"
+  printf 'cmake_minimum_required(VERSION 3.25)\nproject(f NONE)\nfind_package(shadekit %s CONFIG REQUIRED)\nmessage(STATUS "shadekit: ${SHADEKIT_EXECUTABLE} ${SHADEKIT_MANIFEST}")\n' \
+    "$2" >"$tmp/$1/CMakeLists.txt"
+  cmake -S "$tmp/$1" -B "$tmp/$1/build" >"$tmp/$1.log" 2>&1
+}
+find_in find01 0.1
+check "find_package(shadekit 0.1 CONFIG REQUIRED) finds /usr with no CMAKE_PREFIX_PATH" \
+  grep -q "shadekit: /usr/bin/shadekit /usr/share/shadekit/manifest.toml" "$tmp/find01.log"
+check "find_package(shadekit 0.2) fails" not find_in find02 0.2
+check "... because the version file refuses 0.1.x (SameMinorVersion below 1.0)" \
+  grep -q "version: 0.1" "$tmp/find02.log"
 out=$tmp/out
 (cd "$tmp" && /usr/bin/shadekit build --manifest /usr/share/shadekit/manifest.toml --out "$out" --depfile) \
   >"$tmp/build.log" 2>&1
