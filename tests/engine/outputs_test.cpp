@@ -110,3 +110,28 @@ TEST(engineOutputs, TheHeaderAgreesWithTheReflection) {
 
 }  // namespace
 }  // namespace sk::engine_test
+
+namespace sk::engine_test {
+namespace {
+
+TEST(engineOutputs, NoOptionsTurnTheManifestsOutputsOff) {
+  ft::TempDir t;
+  std::string m = ft::shell_quote((kRoot / "manifest.toml").string());
+  ft::CliResult r = ft::run_cli(fmt::format("build --manifest {} --out out --no-mesa --target 450 --no-uniform-blocks "
+                                            "--no-header",
+                                            m),
+                                t.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string frag = ft::read_file(t / "out/450/lambert.frag");
+  EXPECT_NE(frag.find("uniform sk_MaterialParameters sk_FrontMaterial;"), std::string::npos) << "loose uniforms";
+  EXPECT_EQ(frag.find("uniform sk_MaterialBlock"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(t / "out/450/lambert.frag.vk.spv")) << "no Vulkan without blocks";
+  EXPECT_FALSE(std::filesystem::exists(t / "out/include")) << "no header";
+  EXPECT_TRUE(std::filesystem::exists(t / "out/450/lambert.reflect.json")) << "the manifest's reflection stays";
+  ft::CliResult both = ft::run_cli(fmt::format("build --manifest {} --out out2 --strip --no-strip", m), t.path());
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+}
+
+}  // namespace
+}  // namespace sk::engine_test

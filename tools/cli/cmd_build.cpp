@@ -27,6 +27,7 @@ struct BuildArgs {
   std::vector<std::string> targets, defines, includes;
   bool depfile = false, spirv = false, no_mesa = false;
   OutputOptions outputs;
+  OutputOptions outputs_off;  // --no-*: off even where the manifest turns them on
   std::string scene;  // --scene: build a scene's specialized programs (tools/scene)
   std::string cost = "auto";  // --cost: how formulation costs are measured
   bool bake_constants = false;
@@ -83,13 +84,18 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--depfile", args->depfile, "Write a Makefile-style .d file beside each output");
   cmd->add_flag("--spirv", args->spirv, "Also write SPIR-V (.spv) for targets >= 330");
   cmd->add_flag("--no-mesa", args->no_mesa, "Validate with glslang only");
-  cmd->add_flag("--uniform-blocks", args->outputs.uniform_blocks,
+  CLI::Option* ub = cmd->add_flag("--uniform-blocks", args->outputs.uniform_blocks,
                 "std140 uniform blocks for the mirrored state and the package's uniforms (core 1.40+, ES 3.00+)");
-  cmd->add_flag("--strip", args->outputs.strip, "Write each stage with only what main() reaches (validated again)");
-  cmd->add_flag("--reflect", args->outputs.reflection, "Write <target>/<program>.reflect.json (docs/reflection.md)");
-  cmd->add_flag("--header", args->outputs.header, "Write include/<program>.h, a C++17 header (docs/engine-outputs.md)");
-  cmd->add_flag("--vulkan", args->outputs.vulkan,
+  CLI::Option* st = cmd->add_flag("--strip", args->outputs.strip, "Write each stage with only what main() reaches (validated again)");
+  CLI::Option* rf = cmd->add_flag("--reflect", args->outputs.reflection, "Write <target>/<program>.reflect.json (docs/reflection.md)");
+  CLI::Option* hd = cmd->add_flag("--header", args->outputs.header, "Write include/<program>.h, a C++17 header (docs/engine-outputs.md)");
+  CLI::Option* vk = cmd->add_flag("--vulkan", args->outputs.vulkan,
                 "Also write <program>.<stage>.vk.spv, SPIR-V for Vulkan 1.0, for core targets >= 420 (needs uniform blocks)");
+  cmd->add_flag("--no-uniform-blocks", args->outputs_off.uniform_blocks, "Loose uniforms even if the manifest asks for blocks (and so no Vulkan SPIR-V)")->excludes(ub);
+  cmd->add_flag("--no-strip", args->outputs_off.strip, "Full stages even if the manifest asks for stripped ones")->excludes(st);
+  cmd->add_flag("--no-reflect", args->outputs_off.reflection, "No reflection JSON even if the manifest asks for it")->excludes(rf);
+  cmd->add_flag("--no-header", args->outputs_off.header, "No C++ header even if the manifest asks for it")->excludes(hd);
+  cmd->add_flag("--no-vulkan", args->outputs_off.vulkan, "No Vulkan SPIR-V even if the manifest asks for it")->excludes(vk);
   cmd->add_flag("--watch", args->watch,
                 "After building, rebuild the programs an edit affects, until SIGINT/SIGTERM (docs/api.md)");
   cmd->add_option("-j,--jobs", args->jobs, "Programs validated at once (default: the core count; 1: one at a time)")
@@ -147,6 +153,14 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
     for (const auto& i : args->includes) o.include_dirs.push_back(fs::absolute(i));
     o.spirv = args->spirv || m.spirv;
     o.outputs = args->outputs;
+    // A --no-* option turns the manifest's [build] setting off for this build.
+    const OutputOptions& off = args->outputs_off;
+    m.outputs.uniform_blocks = m.outputs.uniform_blocks && !off.uniform_blocks;
+    m.outputs.strip = m.outputs.strip && !off.strip;
+    m.outputs.reflection = m.outputs.reflection && !off.reflection;
+    m.outputs.header = m.outputs.header && !off.header;
+    // Vulkan SPIR-V needs blocks: loose uniforms asked here turn the manifest's Vulkan off too.
+    m.outputs.vulkan = m.outputs.vulkan && !off.vulkan && !off.uniform_blocks;
     o.jobs = args->jobs;
     std::unique_ptr<MesaValidator> mesa;
     if (!args->no_mesa) {
