@@ -8,7 +8,10 @@ target_link_libraries(shadekit_api_objects PUBLIC shadekit_core)
 
 add_library(shadekit_api SHARED $<TARGET_OBJECTS:shadekit_api_objects>)
 add_library(shadekit::shadekit ALIAS shadekit_api)
+# SONAME libshadekit.so.0.1: before 1.0 a minor release may change the API (the package's
+# version file accepts the same minor version only, cmake/shadekitInstall.cmake).
 set_target_properties(shadekit_api PROPERTIES OUTPUT_NAME shadekit
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(shadekit_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:include>)
