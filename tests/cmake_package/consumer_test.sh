@@ -18,21 +18,8 @@ trap 'rm -rf "$tmp"' EXIT
 trap 'exit 143' TERM INT HUP  # a ctest timeout still runs the EXIT trap
 export MESA_SHADER_CACHE_DIR="$build_tree/mesa-cache"
 
-passed=0
-failed=0
-pass() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1"; failed=$((failed + 1)); }
-not() { ! "$@"; }
-check() {  # description, command...
-  local what=$1
-  shift
-  if "$@"; then pass "$what"; else fail "$what"; fi
-}
-finish() {
-  echo "$passed passed, $failed failed"
-  [ "$failed" -eq 0 ]
-  exit
-}
+# shellcheck source=checks.sh
+. "$(dirname "$0")/checks.sh"
 
 prefix=$tmp/prefix
 pkg=$tmp/pkg

@@ -23,21 +23,8 @@ trap cleanup EXIT
 trap 'exit 143' TERM INT HUP  # a ctest timeout still runs the EXIT trap
 export MESA_SHADER_CACHE_DIR="$build_tree/mesa-cache"
 
-passed=0
-failed=0
-pass() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1"; failed=$((failed + 1)); }
-not() { ! "$@"; }
-check() {  # description, command...
-  local what=$1
-  shift
-  if "$@"; then pass "$what"; else fail "$what"; fi
-}
-finish() {  # [exit status when nothing failed]
-  echo "$passed passed, $failed failed"
-  [ "$failed" -eq 0 ] || exit 1
-  exit "${1:-0}"
-}
+# shellcheck source=checks.sh
+. "$(dirname "$0")/checks.sh"
 
 # The install tree, with its install manifest (the list of files installed).
 prefix=$tmp/prefix
