@@ -135,3 +135,26 @@ TEST(engineOutputs, NoOptionsTurnTheManifestsOutputsOff) {
 
 }  // namespace
 }  // namespace sk::engine_test
+
+namespace sk::engine_test {
+namespace {
+
+TEST(engineOutputs, ProgramOptionBuildsOnlyThePrograms) {
+  ft::TempDir t;
+  std::string m = ft::shell_quote((kRoot / "manifest.toml").string());
+  ft::CliResult r = ft::run_cli(fmt::format("build --manifest {} --out out --no-mesa --depfile --program toon", m), t.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  int other = 0;
+  for (const auto& [name, content] : ft::tree(t / "out"))
+    other += name.find("toon") == std::string::npos;
+  EXPECT_EQ(other, 0) << "only toon's files";
+  EXPECT_TRUE(std::filesystem::exists(t / "out/include/toon.h"));
+  EXPECT_TRUE(std::filesystem::exists(t / "out/toon.d"));
+  ft::CliResult bad = ft::run_cli(fmt::format("build --manifest {} --out out2 --program nope", m), t.path());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("no program 'nope' in the manifest (its programs: lambert uber"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(t / "out2"));
+}
+
+}  // namespace
+}  // namespace sk::engine_test

@@ -25,6 +25,7 @@ struct BuildArgs {
   std::string manifest = "manifest.toml";
   std::string out = "out";
   std::vector<std::string> targets, defines, includes;
+  std::vector<std::string> programs;  // --program: only these of the manifest
   bool depfile = false, spirv = false, no_mesa = false;
   OutputOptions outputs;
   OutputOptions outputs_off;  // --no-*: off even where the manifest turns them on
@@ -79,6 +80,8 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_option("--manifest", args->manifest, "Package manifest")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--target", args->targets, "Target (repeatable); default: the manifest's")->allow_extra_args(false);
+  cmd->add_option("--program", args->programs, "Build only this program of the manifest (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_option("-D", args->defines, "Define NAME[=VALUE] (repeatable)")->allow_extra_args(false);
   cmd->add_option("-I", args->includes, "Extra include folder (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--depfile", args->depfile, "Write a Makefile-style .d file beside each output");
@@ -147,6 +150,18 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       return;
     }
     Manifest m = load_manifest(args->manifest);
+    if (!args->programs.empty()) {
+      // Only the programs named, in the manifest's order; a name it lacks is a usage error.
+      std::string known;
+      for (const auto& p : m.programs) known += (known.empty() ? "" : " ") + p.name;
+      for (const auto& n : args->programs)
+        if (std::none_of(m.programs.begin(), m.programs.end(), [&](const ProgramSpec& p) { return p.name == n; }))
+          throw InputError{{m.display, 0, 0, Severity::Error,
+                            fmt::format("no program '{}' in the manifest (its programs: {})", n, known), "cli"}};
+      std::erase_if(m.programs, [&](const ProgramSpec& p) {
+        return std::find(args->programs.begin(), args->programs.end(), p.name) == args->programs.end();
+      });
+    }
     BuildOptions o;
     o.targets = parse_targets(args->targets);
     o.defines = parse_defines(args->defines);
