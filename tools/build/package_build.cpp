@@ -16,12 +16,17 @@
 namespace sk {
 namespace fs = std::filesystem;
 
-void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
-                      std::vector<Diagnostic>* diags) {
+std::vector<StageText> stage_texts(const ProgramBuild& pb) {
   std::vector<StageText> st;
   for (const auto& v : pb.stages)
     st.push_back({v.stage, &v.text_plain, &v.map,
                   v.dependencies.empty() ? pb.program : display_path(v.dependencies.front())});
+  return st;
+}
+
+void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
+                      std::vector<Diagnostic>* diags) {
+  std::vector<StageText> st = stage_texts(pb);
   GlslangOutcome g = glslang_validate(pb.target, st, spirv);
   diags->insert(diags->end(), g.diags.begin(), g.diags.end());
   pb.glslang = g.ok ? Check::Pass : Check::Fail;
@@ -34,10 +39,7 @@ void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
 }
 
 void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags) {
-  std::vector<StageText> st;
-  for (const auto& v : pb.stages)
-    st.push_back({v.stage, &v.text_plain, &v.map,
-                  v.dependencies.empty() ? pb.program : display_path(v.dependencies.front())});
+  std::vector<StageText> st = stage_texts(pb);
   MesaOutcome mo = mesa->validate(pb.target, st);
   pb.mesa = mo.status;
   pb.mesa_note = mo.note;

@@ -59,6 +59,9 @@ struct PackageBuild {
 
 PackageBuild build_package(const Manifest& m, const BuildOptions& opts);
 
+// The stages of pb as the validators take them (text_plain, map, the entry file as label).
+std::vector<StageText> stage_texts(const ProgramBuild& pb);
+
 // Validates one program's two stages with glslang and (when given) Mesa; appends
 // diagnostics, including one for any disagreement between the two.
 void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,

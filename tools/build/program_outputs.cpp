@@ -23,14 +23,6 @@ OutputOptions merged_outputs(const OutputOptions& m, const OutputOptions& c) {
 
 namespace {
 
-std::vector<StageText> stage_texts(const ProgramBuild& pb) {
-  std::vector<StageText> st;
-  for (const auto& v : pb.stages)
-    st.push_back({v.stage, &v.text_plain, &v.map,
-                  v.dependencies.empty() ? pb.program : display_path(v.dependencies.front())});
-  return st;
-}
-
 bool strip_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa, std::vector<Diagnostic>* diags) {
   std::vector<Variant> stripped;
   for (const auto& v : pb.stages) {

@@ -114,9 +114,11 @@ bool upload_uniform_blocks(const gl::Functions& g, GLuint p, const BlockValues& 
     }
   }
   for (GLint b = 0; b < nblocks; ++b) {
-    std::vector<char> name(256);
+    GLint name_length = 0;
+    g.GetActiveUniformBlockiv(p, static_cast<GLuint>(b), GL_UNIFORM_BLOCK_NAME_LENGTH, &name_length);
+    std::vector<char> name(static_cast<std::size_t>(name_length) + 1);
     GLsizei len = 0;
-    g.GetActiveUniformBlockName(p, static_cast<GLuint>(b), 256, &len, name.data());
+    g.GetActiveUniformBlockName(p, static_cast<GLuint>(b), name_length + 1, &len, name.data());
     GLint binding = 0;
     g.GetActiveUniformBlockiv(p, static_cast<GLuint>(b), GL_UNIFORM_BLOCK_BINDING, &binding);
     int pkg = package_block_binding(std::string_view(name.data(), static_cast<std::size_t>(len)));

@@ -84,21 +84,25 @@ BlockValues shading_values(const ShadingState& s) {
 bool apply_shading_state(const gl::Functions& g, GLuint p, bool legacy, const ShadingState& s,
                          std::string* error, UniformBuffers* buffers) {
   std::set<std::string> in_blocks;
-  if (has_uniform_blocks(g, p)) {
+  const bool blocks = has_uniform_blocks(g, p);
+  // The mirrored state by GL name, for blocks and loose uniforms alike (1.20 reads the
+  // fixed-function state instead).
+  BlockValues v;
+  if (blocks || !legacy) v = shading_values(s);
+  if (blocks) {
     if (!buffers) {
       *error = "the program has uniform blocks: its draw needs buffers for them";
       return false;
     }
-    BlockValues v = shading_values(s);
-    v.floats.insert(s.uniforms_f.begin(), s.uniforms_f.end());
-    v.ints.insert(s.uniforms_i.begin(), s.uniforms_i.end());
-    if (!upload_uniform_blocks(g, p, v, buffers, &in_blocks, error)) return false;
+    BlockValues all = v;
+    all.floats.insert(s.uniforms_f.begin(), s.uniforms_f.end());
+    all.ints.insert(s.uniforms_i.begin(), s.uniforms_i.end());
+    if (!upload_uniform_blocks(g, p, all, buffers, &in_blocks, error)) return false;
   }
   if (legacy) {
     legacy_state(g, s);
   } else {
     // Loose uniforms by name; a name the program lacks (or holds in a block) is skipped.
-    BlockValues v = shading_values(s);
     for (const auto& [name, x] : v.floats) {
       GLint loc = g.GetUniformLocation(p, name.c_str());
       if (loc < 0) continue;
