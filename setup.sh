@@ -17,8 +17,9 @@ PACKAGES=(
 )
 # Only the test suite needs these: clang++ compiles the generated C++ headers beside g++,
 # Debian's python3-jsonschema checks the reflection JSON against its schema, and Chromium
-# compiles the ES variants in WebGL 1 and WebGL 2 (ANGLE on SwiftShader).
-TEST_PACKAGES=(clang python3-jsonschema chromium dpkg-dev file)  # dpkg-dev, file: cpack -G DEB (dpkg-shlibdeps; file finds the ELF files)
+# compiles the ES variants in WebGL 1 and WebGL 2 (ANGLE on SwiftShader); the example engine
+# (examples/engine) opens its GLFW window on Xvfb.
+TEST_PACKAGES=(clang python3-jsonschema chromium dpkg-dev file libglfw3-dev xvfb xauth)  # dpkg-dev, file: cpack -G DEB (dpkg-shlibdeps; file finds the ELF files)
 [ "${1:-build}" = "test" ] && PACKAGES+=("${TEST_PACKAGES[@]}")
 
 missing=()
@@ -64,6 +65,8 @@ case "$MODE" in
     status=0
     # Chromium was installed above: a browser test that cannot start it fails, not skips.
     export SHADEKIT_REQUIRE_BROWSER=1
+    # Likewise Xvfb and GLFW: the example engine's window check fails rather than skips.
+    export SHADEKIT_REQUIRE_DISPLAY=1
     echo "== tests (RelWithDebInfo)"
     (cd build && ctest --output-on-failure -j "$JOBS") || status=1
     echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"

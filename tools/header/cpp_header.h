@@ -1,7 +1,8 @@
 // The C++17 header of one program: for every target the stage sources as constexpr character
 // arrays, the SPIR-V words, the std140 blocks as C++ structs with their layout explicit and
 // checked (static_assert on sizeof and every offsetof against glslang's reflection), attribute
-// locations, block bindings, the model selectors as scoped enums and source(target, stage).
+// locations, block bindings, the model selectors as scoped enums (with a name -> value table)
+// and source(target, stage).
 // It includes nothing but the standard library (docs/engine-outputs.md).
 //
 // One header per program rather than per package: an engine includes what it draws, an edit
