@@ -1,9 +1,11 @@
-// shadekit/fresnel.glsl: Schlick's approximation of the Fresnel reflectance.
+// shadekit/fresnel.glsl: the Fresnel reflectance: Schlick's approximation and the exact dielectric form.
 // Source: C. Schlick, "An Inexpensive BRDF Model for Physically-based Rendering",
 // Eurographics 1994, eq. 24; the lecture's fresnel(x) = F0 + (1 - F0)(1 - x)^5 with F0 = M_s.
 //   sk_schlick(cos_theta, F0)       float F0 -> float
 //   sk_schlick3(cos_theta, F0)      vec3 F0 (a colour, e.g. M_s) -> vec3
 //   sk_schlick_pow(cos_theta, F0)   variant: (1 - x)^5 as pow(1 - x, 5.0) (compared in tests)
+//   sk_fresnel_dielectric(cos_theta, eta)   the exact reflectance Schlick approximates
+//   sk_fresnel_dielectric_f0(cos_theta, F0) the same with eta from F0 (an SK_FRESNEL_FN)
 // cos_theta: the cosine of the incidence angle (H.V or H.L), F0 in [0, 1].
 // The models (cook_torrance.glsl, ashikhmin_shirley.glsl) call SK_FRESNEL_FN, sk_schlick unless
 // it is defined before this file is included (e.g. -D SK_FRESNEL_FN=sk_schlick_pow): the hook a
@@ -38,6 +40,48 @@ float sk_schlick_pow(float cos_theta, float F0) {
   float m = 1.0 - sk_saturate(cos_theta);
   float w = m > 0.0 ? pow(m, 5.0) : 0.0;
   return f0 + (1.0 - f0) * w;
+}
+
+// The exact unpolarized Fresnel reflectance of a smooth dielectric (Fresnel's equations in
+// Cook and Torrance 1982's form, eq. 11 there; pbrt-v4's FrDielectric is the same quantity):
+//   c = cos_theta, g^2 = eta^2 - 1 + c^2  (g = eta cos_t, Snell's law)
+//   r_s = (c - g) / (c + g),  r_p = (eta^2 c - g) / (eta^2 c + g),  F = (r_s^2 + r_p^2) / 2
+// eta = n_t / n_i, the index on the far side over the index on the side the light comes from
+// (1.5: air to glass). A negative cos_theta means light from the far side: eta is inverted and c
+// negated, as for a ray leaving the material. g^2 < 0 is total internal reflection: F = 1.
+// Guards and their reasons:
+// - c clamped to [-1, 1] (a rounded dot product can exceed 1);
+// - g^2 as (eta - 1)(eta + 1) + c^2: at eta ~ 1 the product keeps the digits that eta^2 - 1
+//   would cancel, and at the critical angle g^2 -> 0 it is as exact as its inputs allow;
+// - c = 0 (grazing) with g > 0 gives r_s = r_p = -1 exactly: F = 1, the physical limit;
+// - eta <= 0 is outside the domain (no medium has it): F = 1, as if nothing were transmitted.
+float sk_fresnel_dielectric(float cos_theta, float eta) {
+  if (!(eta > 0.0)) return 1.0;  // outside the domain (also NaN)
+  float c = clamp(cos_theta, -1.0, 1.0);
+  float e = eta;
+  if (c < 0.0) {  // from the far side: the roles of the two media swap
+    e = 1.0 / e;
+    c = -c;
+  }
+  float g2 = (e - 1.0) * (e + 1.0) + c * c;  // 1 mad, 1 mul
+  if (g2 <= 0.0) return 1.0;                 // total internal reflection
+  float g = sqrt(g2);
+  float e2c = e * e * c;
+  // shadekit-lint: ignore div-by-zero c >= 0 and g > 0 (g2 > 0 above), so c + g > 0
+  float rs = (c - g) / (c + g);              // 1 div
+  // shadekit-lint: ignore div-by-zero e^2 c >= 0 and g > 0, so e^2 c + g > 0
+  float rp = (e2c - g) / (e2c + g);          // 1 div
+  return 0.5 * (rs * rs + rp * rp);
+}
+
+// The same from a normal-incidence reflectance F0 in [0, 1) instead of eta (for the models'
+// SK_FRESNEL_FN hook, which passes F0): eta = (1 + sqrt(F0)) / (1 - sqrt(F0)), from
+// F0 = ((eta - 1) / (eta + 1))^2. F0 >= 1 (a perfect mirror) gives 1; F0 <= 0 gives eta = 1,
+// F = 0 (no interface) except at exact grazing incidence.
+float sk_fresnel_dielectric_f0(float cos_theta, float F0) {
+  float s = sqrt(sk_saturate(F0));
+  if (s >= 1.0) return 1.0;
+  return sk_fresnel_dielectric(cos_theta, (1.0 + s) / (1.0 - s));
 }
 
 #ifndef SK_FRESNEL_FN

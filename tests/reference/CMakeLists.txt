@@ -8,4 +8,5 @@ shadekit_gtest(reference_tests
     cook_torrance_test.cpp
     hard_cases_test.cpp
     registry_test.cpp
+    fresnel_test.cpp
   LIBS shadekit_reference)

@@ -47,6 +47,9 @@ std::vector<double> scalar_values(const std::string& name) {
   if (name == "nu" || name == "nv") return {0.0, 100.0, 10000.0};
   if (name == "ax" || name == "ay") return {0.0, 0.15, 1.0};
   if (name == "F0") return {0.0, 0.04, 1.0};
+  // No interface, near it, glass and diamond, and from the dense side (the critical angles of
+  // 1/1.5 and 0.75); 0 is outside the domain (F = 1). First and last: the sweep's range.
+  if (name == "eta") return {0.0, 1e-7, 1.0 / 1.5, 0.75, 1.0, 1.0 + kFloatEps, 1.5, 2.4};
   if (name == "cos_theta")
     return {-1.0, -1e-7, 0.0, kDenormMin, 1e-7, 0.5, 1.0 - kDblEps, 1.0, 1.0 + kDblEps, 1.0 + 1e-7};
   ADD_FAILURE() << "no hard-case values for parameter " << name;

@@ -29,6 +29,8 @@ TEST(referenceRegistry, ExactContract) {
       "sk_toon(vec3 N, vec3 L) -> float",
       "sk_schlick(float cos_theta, float F0) -> float",
       "sk_schlick3(float cos_theta, vec3 F0) -> vec3",
+      "sk_fresnel_dielectric(float cos_theta, float eta) -> float",
+      "sk_fresnel_dielectric_f0(float cos_theta, float F0) -> float",
       "sk_oren_nayar(vec3 N, vec3 L, vec3 V, float roughness) -> float",
       "sk_oren_nayar_paper(vec3 N, vec3 L, vec3 V, float roughness) -> float",
       "sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) -> float",
@@ -77,6 +79,8 @@ TEST(referenceRegistry, EvalForwardsArgumentsInOrder) {
   EXPECT_EQ(call("sk_phong", with({12})), phong(N, L, V, 12));
   EXPECT_EQ(call("sk_blinn_phong", with({12})), blinn_phong(N, L, V, 12));
   EXPECT_EQ(call("sk_schlick", {0.3, 0.04}), schlick(0.3, 0.04));
+  EXPECT_EQ(call("sk_fresnel_dielectric", {0.3, 1.5}), fresnel_dielectric(0.3, 1.5));
+  EXPECT_EQ(call("sk_fresnel_dielectric_f0", {0.3, 0.04}), fresnel_dielectric_f0(0.3, 0.04));
   EXPECT_EQ(call("sk_oren_nayar", with({0.3})), oren_nayar(N, L, V, 0.3));
   EXPECT_EQ(call("sk_oren_nayar_paper", with({0.3})), oren_nayar_paper(N, L, V, 0.3));
   EXPECT_EQ(call("sk_oren_nayar_qualitative", with({0.3})), oren_nayar_qualitative(N, L, V, 0.3));

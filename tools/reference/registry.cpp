@@ -38,6 +38,12 @@ std::vector<RefFunction> build() {
                   const dvec3 f = schlick(a[0], vec_at(a + 1));
                   r[0] = f.x, r[1] = f.y, r[2] = f.z;
                 }});
+  fs.push_back({"sk_fresnel_dielectric", {{"cos_theta", 1}, {"eta", 1}}, 1, [](const double* a, double* r) {
+                  r[0] = fresnel_dielectric(a[0], a[1]);
+                }});
+  fs.push_back({"sk_fresnel_dielectric_f0", {{"cos_theta", 1}, {"F0", 1}}, 1, [](const double* a, double* r) {
+                  r[0] = fresnel_dielectric_f0(a[0], a[1]);
+                }});
   fs.push_back({"sk_oren_nayar", {kN, kL, kV, {"roughness", 1}}, 1,
                 [](const double* a, double* r) {
                   r[0] = oren_nayar(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
