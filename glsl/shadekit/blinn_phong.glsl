@@ -22,4 +22,28 @@ float sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) {
   return sk_pow_1m(0.5 * dot(e, e), max(shininess, 0.0));  // 1 - N.H without cancellation
 }
 
+// Energy-normalized Blinn-Phong: f_r = k(s) max(0, N.H)^s, returning f_r (N.L) (the
+// physically based models' convention). k(s) makes the albedo exactly 1 at V = N, where it is
+// largest:
+//   k(s) = (s + 2)(s + 4) / (8 pi (2^(-s/2) + s))
+// (the integral of (N.H)^s (N.L) over the hemisphere at V = N, with N.H = cos(theta_l / 2)).
+// k(0) = 1/pi: Lambert. The common shortcut (s + 8)/(8 pi) is sk_blinn_phong_normalized_approx.
+float sk_blinn_phong_normalized(vec3 N, vec3 L, vec3 V, float shininess) {
+  float nl = dot(N, L);
+  if (!(nl > 0.0)) return 0.0;                     // light below the horizon
+  float s = max(shininess, 0.0);
+  float k = (s + 2.0) * (s + 4.0) / (8.0 * SK_PI * (exp2(-0.5 * s) + s));  // 1 exp2, 1 div
+  return k * sk_blinn_phong(N, L, V, s) * nl;
+}
+
+// The same with the usual approximation k = (s + 8)/(8 pi) (Akenine-Moller et al., Real-Time
+// Rendering): cheaper, but NOT energy conserving: it exceeds the exact k by up to 7.5 % (at
+// s ~ 10), so the albedo at V = N reaches 1.075 (measured by the furnace test; the page shows it).
+float sk_blinn_phong_normalized_approx(vec3 N, vec3 L, vec3 V, float shininess) {
+  float nl = dot(N, L);
+  if (!(nl > 0.0)) return 0.0;                     // light below the horizon
+  float s = max(shininess, 0.0);
+  return (s + 8.0) / (8.0 * SK_PI) * sk_blinn_phong(N, L, V, s) * nl;
+}
+
 #endif  // SK_BLINN_PHONG_GLSL

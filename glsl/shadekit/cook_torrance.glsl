@@ -51,4 +51,15 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   return SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v) * R;
 }
 
+// Cook-Torrance in Walter et al. 2007's form ("Microfacet Models for Refraction through Rough
+// Surfaces", eq. 20 with the Beckmann D of eq. 25): f_r = D F G / (4 (N.L)(N.V)), D with its 1/pi,
+// returning f_r (N.L) = D F G / (4 N.V). The lecture's R is pi D and its denominator (N.V)(N.L)
+// where Walter has 4 (N.L)(N.V), so this is the lecture's value over 4 pi exactly:
+//   slow form: D = exp(-tan^2/r^2) / (pi r^2 (N.H)^4), then D F G / (4 N.V)
+// With the V-cavity G kept (a physically valid masking function) and F <= 1, the albedo is at
+// most 1 (furnace test, docs/models/cook_torrance.md "Energy").
+float sk_cook_torrance_walter(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
+  return sk_cook_torrance(N, L, V, roughness, F0) * (0.25 / SK_PI);  // 1 mul
+}
+
 #endif  // SK_COOK_TORRANCE_GLSL

@@ -24,4 +24,17 @@ float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
   return sk_pow_1m(d, max(shininess, 0.0));  // d clamped to [0, 1] there
 }
 
+// Energy-normalized Phong (Lafortune and Willems 1994, "Using the modified Phong reflectance
+// model for physically based rendering", eq. 4): f_r = (s + 2)/(2 pi) max(0, R.V)^s.
+// Returns f_r (N.L), the convention of the physically based models: the value times the
+// light's irradiance is the reflected radiance. Unlike sk_phong (the lecture's lobe, no
+// cosine, no normalization) its directional albedo is at most 1, and exactly 1 at V = N, where
+// the whole lobe lies above the horizon (docs/models/phong.md, "Energy").
+float sk_phong_normalized(vec3 N, vec3 L, vec3 V, float shininess) {
+  float nl = dot(N, L);
+  if (!(nl > 0.0)) return 0.0;                     // light below the horizon
+  float s = max(shininess, 0.0);
+  return (s + 2.0) / (2.0 * SK_PI) * sk_phong(N, L, V, s) * nl;  // 1 add, 1 div, 2 mul
+}
+
 #endif  // SK_PHONG_GLSL

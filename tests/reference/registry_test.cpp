@@ -2,6 +2,7 @@
 // forwards to the functions.
 #include "reference/ashikhmin_shirley.h"
 #include "reference/cook_torrance.h"
+#include "reference/energy.h"
 #include "reference/fresnel.h"
 #include "reference/lambert_phong.h"
 #include "reference/oren_nayar.h"
@@ -26,6 +27,9 @@ TEST(referenceRegistry, ExactContract) {
       "sk_lambert(vec3 N, vec3 L) -> float",
       "sk_phong(vec3 N, vec3 L, vec3 V, float shininess) -> float",
       "sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) -> float",
+      "sk_phong_normalized(vec3 N, vec3 L, vec3 V, float shininess) -> float",
+      "sk_blinn_phong_normalized(vec3 N, vec3 L, vec3 V, float shininess) -> float",
+      "sk_blinn_phong_normalized_approx(vec3 N, vec3 L, vec3 V, float shininess) -> float",
       "sk_toon(vec3 N, vec3 L) -> float",
       "sk_schlick(float cos_theta, float F0) -> float",
       "sk_schlick3(float cos_theta, vec3 F0) -> vec3",
@@ -39,6 +43,8 @@ TEST(referenceRegistry, ExactContract) {
       "sk_ward(vec3 N, vec3 L, vec3 V, float roughness) -> float",
       "sk_ward_anisotropic(vec3 N, vec3 L, vec3 V, vec3 X, vec3 Y, float ax, float ay) -> float",
       "sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) -> float",
+      "sk_cook_torrance_walter(vec3 N, vec3 L, vec3 V, float roughness, float F0) -> float",
+      "sk_ward_normalized(vec3 N, vec3 L, vec3 V, float roughness) -> float",
   };
   std::vector<std::string> got;
   for (const RefFunction& f : all_references()) got.push_back(signature(f));
@@ -91,6 +97,11 @@ TEST(referenceRegistry, EvalForwardsArgumentsInOrder) {
   EXPECT_EQ(call("sk_ward_anisotropic", with({1, 0, 0, 0, 1, 0, 0.1, 0.4})),
             ward_anisotropic(N, L, V, dvec3(1, 0, 0), dvec3(0, 1, 0), 0.1, 0.4));
   EXPECT_EQ(call("sk_cook_torrance", with({0.3, 0.9})), cook_torrance(N, L, V, 0.3, 0.9));
+  EXPECT_EQ(call("sk_cook_torrance_walter", with({0.3, 0.9})), cook_torrance_walter(N, L, V, 0.3, 0.9));
+  EXPECT_EQ(call("sk_ward_normalized", with({0.2})), ward_normalized(N, L, V, 0.2));
+  EXPECT_EQ(call("sk_phong_normalized", with({12})), phong_normalized(N, L, V, 12));
+  EXPECT_EQ(call("sk_blinn_phong_normalized", with({12})), blinn_phong_normalized(N, L, V, 12));
+  EXPECT_EQ(call("sk_blinn_phong_normalized_approx", with({12})), blinn_phong_normalized_approx(N, L, V, 12));
 
   const RefFunction* s3 = find_reference("sk_schlick3");
   const double args[] = {0.5, 0.0, 0.04, 1.0};

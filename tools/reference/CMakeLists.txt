@@ -9,6 +9,7 @@ add_library(shadekit_reference STATIC
   ashikhmin_shirley.cpp
   ward.cpp
   cook_torrance.cpp
+  energy.cpp
   registry.cpp)
 target_include_directories(shadekit_reference PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(shadekit_reference PUBLIC glm::glm)

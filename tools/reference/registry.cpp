@@ -2,6 +2,7 @@
 
 #include "reference/ashikhmin_shirley.h"
 #include "reference/cook_torrance.h"
+#include "reference/energy.h"
 #include "reference/fresnel.h"
 #include "reference/lambert_phong.h"
 #include "reference/oren_nayar.h"
@@ -26,6 +27,15 @@ std::vector<RefFunction> build() {
   fs.push_back({"sk_blinn_phong", {kN, kL, kV, {"shininess", 1}}, 1,
                 [](const double* a, double* r) {
                   r[0] = blinn_phong(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
+                }});
+  fs.push_back({"sk_phong_normalized", {kN, kL, kV, {"shininess", 1}}, 1, [](const double* a, double* r) {
+                  r[0] = phong_normalized(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
+                }});
+  fs.push_back({"sk_blinn_phong_normalized", {kN, kL, kV, {"shininess", 1}}, 1, [](const double* a, double* r) {
+                  r[0] = blinn_phong_normalized(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
+                }});
+  fs.push_back({"sk_blinn_phong_normalized_approx", {kN, kL, kV, {"shininess", 1}}, 1, [](const double* a, double* r) {
+                  r[0] = blinn_phong_normalized_approx(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
                 }});
   fs.push_back({"sk_toon", {kN, kL}, 1, [](const double* a, double* r) {
                   r[0] = toon(vec_at(a), vec_at(a + 3));
@@ -80,6 +90,13 @@ std::vector<RefFunction> build() {
   fs.push_back({"sk_cook_torrance", {kN, kL, kV, {"roughness", 1}, {"F0", 1}}, 1,
                 [](const double* a, double* r) {
                   r[0] = cook_torrance(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9], a[10]);
+                }});
+  fs.push_back({"sk_cook_torrance_walter", {kN, kL, kV, {"roughness", 1}, {"F0", 1}}, 1,
+                [](const double* a, double* r) {
+                  r[0] = cook_torrance_walter(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9], a[10]);
+                }});
+  fs.push_back({"sk_ward_normalized", {kN, kL, kV, {"roughness", 1}}, 1, [](const double* a, double* r) {
+                  r[0] = ward_normalized(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
                 }});
   return fs;
 }
