@@ -127,6 +127,12 @@ class SHADEKIT_EXPORT Package {
   ProgramResult build(const std::string& program, const std::string& target,
                       const BuildOptions& options = {});
 
+  // Several builds, results in the order given. With options.mesa off they run on up to
+  // `threads` threads at once (0: one per core; after the first build of each target glslang
+  // shares its tables, so they scale); with Mesa they run one after the other (one child).
+  std::vector<ProgramResult> build_all(const std::vector<std::pair<std::string, std::string>>& program_targets,
+                                       const BuildOptions& options = {}, int threads = 0);
+
   // Every file the program reads for these targets (empty: all of its targets); resolution
   // only, no validation.
   std::vector<std::string> dependencies(const std::string& program, const BuildOptions& options = {},

@@ -16,6 +16,7 @@ struct WatchOptions {
   std::vector<std::string> targets;  // empty: each program's own targets
   bool rebuild = true;               // false: only report what was affected
   int settle_ms = 3;  // after an event, wait this long for more (one save is often several)
+  int threads = 0;    // rebuilds at once (Package::build_all); 0: one per core
 };
 
 struct WatchUpdate {

@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <exception>
 #include <set>
+#include <thread>
 
 #include "api/convert.h"
 #include "build/package_build.h"
@@ -308,6 +310,23 @@ ProgramResult Package::build(const std::string& program, const std::string& targ
     ProgramResult r{program, target, false, {}, {}, {{"", 0, 0, Severity::Error, e.what(), "api"}}, {}};
     return r;
   }
+}
+
+std::vector<ProgramResult> Package::build_all(const std::vector<std::pair<std::string, std::string>>& jobs,
+                                             const BuildOptions& options, int threads) {
+  std::vector<ProgramResult> results(jobs.size());
+  // Mesa validation goes through one child process: one build at a time then.
+  int n = options.mesa ? 1 : threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  n = std::min<int>(n, static_cast<int>(jobs.size()));
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < jobs.size();) results[i] = build(jobs[i].first, jobs[i].second, options);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < n; ++i) pool.emplace_back(work);
+  work();  // the calling thread is one of the n
+  for (auto& t : pool) t.join();
+  return results;
 }
 
 std::vector<std::string> Package::dependencies(const std::string& program, const BuildOptions& options,

@@ -160,19 +160,20 @@ std::optional<WatchUpdate> Watcher::wait(int timeout_ms) {
     if (std::any_of(changed.begin(), changed.end(), [&](const std::string& f) { return files.count(f) > 0; }))
       u.programs.push_back(p);
   }
+  if (!w.options.rebuild) {
+    // An edit may add or drop includes.
+    for (const auto& p : u.programs) w.set_deps(p, w.package->dependencies(p, w.options.build, w.options.targets));
+    return u;
+  }
+  std::vector<std::pair<std::string, std::string>> jobs;  // program x target, in package order
+  for (const auto& p : u.programs)
+    for (const auto& t : w.targets_of(p)) jobs.emplace_back(p, t);
+  u.results = w.package->build_all(jobs, w.options.build, w.options.threads);
   for (const auto& p : u.programs) {
-    if (!w.options.rebuild) {
-      // An edit may add or drop includes.
-      w.set_deps(p, w.package->dependencies(p, w.options.build, w.options.targets));
-      continue;
-    }
-    std::vector<std::string> files;
-    for (const auto& t : w.targets_of(p)) {
-      u.results.push_back(w.package->build(p, t, w.options.build));
-      const auto& d = u.results.back().dependencies;
-      files.insert(files.end(), d.begin(), d.end());
-    }
     // The rebuild resolved every target watched: its dependencies are current.
+    std::vector<std::string> files;
+    for (const auto& r : u.results)
+      if (r.program == p) files.insert(files.end(), r.dependencies.begin(), r.dependencies.end());
     w.set_deps(p, files);
   }
   return u;
