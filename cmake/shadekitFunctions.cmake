@@ -15,221 +15,17 @@
 #                                tool's, the core count)
 #     [OUTPUTS_VAR <var>])       set <var> to every file the build writes
 #
-# One custom command per program, with the program's depfile DIR/<program>.d: an edited
-# include rebuilds only the programs that read it. The program list and each program's
-# outputs are read from the manifest at configure time; editing the manifest re-runs
-# configure.
+# One custom command per program, `shadekit build --program NAME --depfile`, with the
+# program's depfile DIR/<program>.d: an edited include rebuilds only the programs that read
+# it. The programs and the files each writes are the tool's own list, `shadekit build
+# --list-outputs` at configure time (the tool's manifest reader and naming, so nothing here
+# reads the TOML); editing the manifest re-runs configure, and a program is rebuilt when its
+# listing changed.
 include_guard(GLOBAL)
 cmake_policy(PUSH)
 # Functions keep the policies in effect where they are defined: DEPFILE with Makefiles and
 # absolute depfile paths (CMP0116) as CMake 3.25 has them, whatever the caller's policies.
 cmake_policy(VERSION 3.25)
-
-# The targets the tool knows and its default list (tools/common/target.cpp, manifest.cpp), as
-# functions: variables set here would not reach folders beside the one that included this.
-function(_shadekit_known_targets out)
-  set(${out} 120 150 150compat 330 330compat 400 400compat 410 410compat 420 420compat 430 430compat 440
-      440compat 450 450compat 460 460compat 100es 300es 310es 320es PARENT_SCOPE)
-endfunction()
-function(_shadekit_default_targets out)
-  set(${out} 120 330 450 100es 300es PARENT_SCOPE)
-endfunction()
-
-# Values of the manifest's simple keys, read with regular expressions on one section's text
-# ("\n"-separated lines): key = "string" | 'string' | true | false | [ "a", 'b', ... ].
-function(_shadekit_toml_string text key out)
-  set(v "")
-  if("\n${text}" MATCHES "\n[ \t]*${key}[ \t]*=[ \t]*\"([^\"\n]*)\"")
-    set(v "${CMAKE_MATCH_1}")
-  elseif("\n${text}" MATCHES "\n[ \t]*${key}[ \t]*=[ \t]*'([^'\n]*)'")
-    set(v "${CMAKE_MATCH_1}")
-  endif()
-  set(${out} "${v}" PARENT_SCOPE)
-endfunction()
-
-function(_shadekit_toml_bool text key out)
-  set(v "")
-  if("\n${text}" MATCHES "\n[ \t]*${key}[ \t]*=[ \t]*(true|false)")
-    set(v "${CMAKE_MATCH_1}")
-  endif()
-  set(${out} "${v}" PARENT_SCOPE)
-endfunction()
-
-# The array's text (between the brackets) in <out>_RAW, its strings as a list in <out>;
-# <out>_FOUND tells whether the key is there.
-function(_shadekit_toml_array text key out)
-  set(items "")
-  set(raw "")
-  set(found FALSE)
-  if("\n${text}" MATCHES "\n[ \t]*${key}[ \t]*=[ \t]*\\[([^]]*)\\]")
-    set(found TRUE)
-    set(raw "${CMAKE_MATCH_1}")
-    string(REGEX MATCHALL "\"[^\"]*\"|'[^']*'" quoted "${raw}")
-    foreach(q IN LISTS quoted)
-      string(LENGTH "${q}" n)
-      math(EXPR n "${n} - 2")
-      string(SUBSTRING "${q}" 1 ${n} s)
-      list(APPEND items "${s}")
-    endforeach()
-  endif()
-  set(${out} "${items}" PARENT_SCOPE)
-  set(${out}_RAW "${raw}" PARENT_SCOPE)
-  set(${out}_FOUND ${found} PARENT_SCOPE)
-endfunction()
-
-# Paths in a manifest section made absolute against <dir> (a per-program manifest is written
-# in the build tree; its paths must still name the original files).
-function(_shadekit_toml_absolute_paths text dir out)
-  foreach(key vertex fragment)
-    string(REGEX REPLACE "(\n[ \t]*${key}[ \t]*=[ \t]*)\"([^/\"\n][^\"\n]*)\"" "\\1\"${dir}/\\2\"" text "${text}")
-    string(REGEX REPLACE "(\n[ \t]*${key}[ \t]*=[ \t]*)'([^/'\n][^'\n]*)'" "\\1'${dir}/\\2'" text "${text}")
-  endforeach()
-  _shadekit_toml_array("${text}" include_dirs inc)
-  if(inc_FOUND)
-    set(raw "${inc_RAW}")
-    string(REGEX REPLACE "\"([^/\"][^\"]*)\"" "\"${dir}/\\1\"" abs "${raw}")
-    string(REGEX REPLACE "'([^/'][^']*)'" "'${dir}/\\1'" abs "${abs}")
-    string(REPLACE "${raw}" "${abs}" text "${text}")
-  endif()
-  set(${out} "${text}" PARENT_SCOPE)
-endfunction()
-
-# Reads <manifest> into variables prefixed <p>_ in the caller's scope:
-#   <p>_PROGRAMS                 the programs' names, in manifest order
-#   <p>_COMMON                   every section but the programs, paths made absolute
-#   <p>_PROGRAM_<name>           the program's section, paths made absolute
-#   <p>_PROGRAM_<name>_TARGETS   its own targets (empty: the [build] ones)
-#   <p>_PROGRAM_<name>_SOURCES   its vertex and fragment files, absolute
-#   <p>_TARGETS                  [build] targets (the default list when absent)
-#   <p>_SPIRV _UNIFORM_BLOCKS _STRIP _REFLECTION _HEADER _VULKAN   [build] switches (TRUE/FALSE)
-function(_shadekit_read_manifest manifest p)
-  get_filename_component(dir "${manifest}" DIRECTORY)
-  if(dir MATCHES "[\"'\\\\\n]")
-    message(FATAL_ERROR "shadekit_add_shaders: the manifest's folder '${dir}' has a quote or backslash in its name")
-  endif()
-  file(READ "${manifest}" text)
-  string(REPLACE "\r" "" text "${text}")
-  # One list element per line: what would split or join list elements is masked first.
-  string(REPLACE "\\" "@sk_bs@" text "${text}")
-  string(REPLACE ";" "@sk_semi@" text "${text}")
-  string(REPLACE "[" "@sk_lb@" text "${text}")
-  string(REPLACE "]" "@sk_rb@" text "${text}")
-  string(REPLACE "\n" ";" lines "${text}")
-  set(common "")
-  set(names "")
-  set(current "")  # the program whose section this is; empty: a common section
-  set(table "")    # the common table's name
-  set(build "")    # the [build] table's lines
-  set(n 0)
-  foreach(line IN LISTS lines)
-    if(line MATCHES "^[ \t]*@sk_lb@@sk_lb@[ \t]*program[ \t]*@sk_rb@@sk_rb@")
-      math(EXPR n "${n} + 1")
-      set(current "${n}")
-      set(table "")
-      set(sec_${n} "")
-    elseif(line MATCHES "^[ \t]*@sk_lb@(@sk_lb@)?[ \t]*([A-Za-z0-9_.\"-]+)[ \t]*@sk_rb@")
-      # [program.defines] and the like belong to the program above; other tables are common.
-      set(name "${CMAKE_MATCH_2}")
-      if(NOT name MATCHES "^\"?program\"?\\.")
-        set(current "")
-        set(table "${name}")
-      endif()
-    endif()
-    string(REPLACE "@sk_lb@" "[" line "${line}")
-    string(REPLACE "@sk_rb@" "]" line "${line}")
-    string(REPLACE "@sk_semi@" ";" line "${line}")
-    string(REPLACE "@sk_bs@" "\\" line "${line}")
-    if(current STREQUAL "")
-      string(APPEND common "${line}\n")
-      if(table STREQUAL "build")
-        string(APPEND build "${line}\n")
-      endif()
-    else()
-      string(APPEND sec_${current} "${line}\n")
-    endif()
-  endforeach()
-  if(n EQUAL 0)
-    message(FATAL_ERROR "shadekit_add_shaders: ${manifest} lists no [[program]] table")
-  endif()
-
-  _shadekit_toml_array("${build}" targets bt)
-  if(NOT bt_FOUND)
-    _shadekit_default_targets(bt)
-  endif()
-  set(${p}_TARGETS "${bt}" PARENT_SCOPE)
-  foreach(key spirv uniform_blocks strip reflection header vulkan)
-    _shadekit_toml_bool("${build}" ${key} v)
-    string(TOUPPER ${key} K)
-    if(v STREQUAL "true")
-      set(${p}_${K} TRUE PARENT_SCOPE)
-    else()
-      set(${p}_${K} FALSE PARENT_SCOPE)
-    endif()
-  endforeach()
-  _shadekit_toml_absolute_paths("\n${common}" "${dir}" common)
-  string(SUBSTRING "${common}" 1 -1 common)
-  set(${p}_COMMON "${common}" PARENT_SCOPE)
-
-  foreach(i RANGE 1 ${n})
-    _shadekit_toml_string("${sec_${i}}" name name)
-    if(name STREQUAL "")
-      message(FATAL_ERROR "shadekit_add_shaders: ${manifest}: [[program]] number ${i} has no name = \"...\"")
-    endif()
-    if(name IN_LIST names)
-      message(FATAL_ERROR "shadekit_add_shaders: ${manifest}: program '${name}' is listed twice")
-    endif()
-    list(APPEND names "${name}")
-    _shadekit_toml_absolute_paths("${sec_${i}}" "${dir}" sec)
-    set(${p}_PROGRAM_${name} "${sec}" PARENT_SCOPE)
-    _shadekit_toml_array("${sec_${i}}" targets pt)
-    set(${p}_PROGRAM_${name}_TARGETS "${pt}" PARENT_SCOPE)
-    set(sources "")
-    foreach(stage vertex fragment)
-      _shadekit_toml_string("${sec}" ${stage} f)
-      if(NOT f STREQUAL "")
-        list(APPEND sources "${f}")
-      endif()
-    endforeach()
-    set(${p}_PROGRAM_${name}_SOURCES "${sources}" PARENT_SCOPE)
-  endforeach()
-  set(${p}_PROGRAMS "${names}" PARENT_SCOPE)
-endfunction()
-
-# The files `shadekit build --depfile` writes for one program (write_package's order):
-# <out> the ones named in DIR/<program>.d, <out>_BYPRODUCTS the per-stage .d files.
-function(_shadekit_program_outputs dir program targets spirv vulkan reflection header out)
-  set(files "")
-  set(byproducts "")
-  foreach(t IN LISTS targets)
-    string(SUBSTRING "${t}" 0 3 version)
-    set(es FALSE)
-    set(compat FALSE)
-    if(t MATCHES "es$")
-      set(es TRUE)
-    elseif(t MATCHES "compat$")
-      set(compat TRUE)
-    endif()
-    foreach(stage vert frag)
-      set(base "${dir}/${t}/${program}.${stage}")
-      list(APPEND files "${base}" "${base}.map.json")
-      if(spirv AND NOT es AND version GREATER_EQUAL 330)
-        list(APPEND files "${base}.spv")
-      endif()
-      if(vulkan AND NOT es AND NOT compat AND version GREATER_EQUAL 420)
-        list(APPEND files "${base}.vk.spv")
-      endif()
-      list(APPEND byproducts "${base}.d")
-    endforeach()
-    if(reflection)
-      list(APPEND files "${dir}/${t}/${program}.reflect.json")
-    endif()
-  endforeach()
-  if(header)
-    list(APPEND files "${dir}/include/${program}.h")
-  endif()
-  set(${out} "${files}" PARENT_SCOPE)
-  set(${out}_BYPRODUCTS "${byproducts}" PARENT_SCOPE)
-endfunction()
 
 function(shadekit_add_shaders target)
   cmake_parse_arguments(PARSE_ARGV 1 SK "HEADER;REFLECTION;STRIP;SPIRV;VULKAN;UNIFORM_BLOCKS;NO_MESA"
@@ -268,44 +64,23 @@ function(shadekit_add_shaders target)
   get_filename_component(out "${SK_OUTPUT_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
   set(work "${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/shadekit/${target}${suffix}")
 
-  # The executable by path: after `cmake -E env` a target name would not be replaced.
+  # The executable at configure time (the listing) and in the commands, by path: after
+  # `cmake -E env` a target name would not be replaced.
+  set(lister "${SHADEKIT_EXECUTABLE}")
+  if(NOT lister AND TARGET shadekit::cli)
+    get_target_property(imported shadekit::cli IMPORTED)
+    if(imported)
+      get_target_property(lister shadekit::cli LOCATION)
+    endif()
+  endif()
+  if(NOT lister OR NOT EXISTS "${lister}")
+    message(FATAL_ERROR "shadekit_add_shaders: no shadekit executable to list the outputs with at configure time "
+                        "(find_package(shadekit), or SHADEKIT_EXECUTABLE)")
+  endif()
   if(TARGET shadekit::cli)
     set(tool "$<TARGET_FILE:shadekit::cli>")
-  elseif(SHADEKIT_EXECUTABLE)
-    set(tool "${SHADEKIT_EXECUTABLE}")
   else()
-    message(FATAL_ERROR "shadekit_add_shaders: no shadekit executable (find_package(shadekit))")
-  endif()
-
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${manifest}")
-  _shadekit_read_manifest("${manifest}" M)
-
-  _shadekit_known_targets(known)
-  foreach(t IN LISTS SK_TARGETS)
-    if(NOT t IN_LIST known)
-      message(FATAL_ERROR "shadekit_add_shaders: unknown target '${t}' (known: ${known})")
-    endif()
-  endforeach()
-  set(programs ${M_PROGRAMS})
-  if(SK_PROGRAMS)
-    foreach(name IN LISTS SK_PROGRAMS)
-      if(NOT name IN_LIST M_PROGRAMS)
-        message(FATAL_ERROR "shadekit_add_shaders: ${manifest} has no program '${name}' (it has: ${M_PROGRAMS})")
-      endif()
-    endforeach()
-    set(programs ${SK_PROGRAMS})
-  endif()
-
-  # What the build writes: the function's switches or-ed with the manifest's, as the tool does.
-  foreach(k SPIRV UNIFORM_BLOCKS STRIP REFLECTION HEADER VULKAN)
-    if(SK_${k} OR M_${k})
-      set(want_${k} TRUE)
-    else()
-      set(want_${k} FALSE)
-    endif()
-  endforeach()
-  if(want_VULKAN AND NOT want_UNIFORM_BLOCKS)
-    message(FATAL_ERROR "shadekit_add_shaders: VULKAN needs UNIFORM_BLOCKS (or uniform_blocks = true in [build])")
+    set(tool "${lister}")
   endif()
 
   set(args --depfile)
@@ -338,47 +113,93 @@ function(shadekit_add_shaders target)
     set(env ${CMAKE_COMMAND} -E env "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/shadekit-mesa-cache")
   endif()
 
+  # The programs and their files as the tool lists them (it reads the manifest, as the build
+  # does; it fails here with the manifest's FILE:LINE:COL messages). In the manifest's folder,
+  # where the commands run.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${manifest}")
+  set(picked "")
+  foreach(name IN LISTS SK_PROGRAMS)
+    list(APPEND picked --program ${name})
+  endforeach()
+  execute_process(
+    COMMAND "${lister}" build --manifest "${manifest}" --out "${out}" ${picked} ${args} --list-outputs
+    WORKING_DIRECTORY "${manifest_dir}"
+    RESULT_VARIABLE rc
+    OUTPUT_VARIABLE listed
+    ERROR_VARIABLE errors)
+  if(NOT rc EQUAL 0)
+    # Indented: CMake leaves such lines as they are, one FILE:LINE:COL message a line.
+    string(STRIP "${errors}" errors)
+    string(REPLACE "\n" "\n  " errors "${errors}")
+    message(FATAL_ERROR "shadekit_add_shaders: `shadekit build --list-outputs` failed on ${manifest} (exit ${rc}; "
+                        "paths from ${manifest_dir}):\n  ${errors}")
+  endif()
+  if(listed MATCHES ";")
+    message(FATAL_ERROR "shadekit_add_shaders: an output path has a ';' (OUTPUT_DIR '${out}'), which CMake lists cannot hold")
+  endif()
+  # "# program NAME SETTINGS", then the program's files, the .d ones its depfiles.
+  string(REPLACE "\n" ";" lines "${listed}")
+  set(programs "")
+  set(program "")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "^# program ([a-z0-9_-]+) [0-9a-f]+$")
+      set(program "${CMAKE_MATCH_1}")
+      list(APPEND programs ${program})
+      set(listing_${program} "")
+      set(files_${program} "")
+      set(depfiles_${program} "")
+    elseif(line STREQUAL "")
+      continue()
+    elseif(program STREQUAL "")
+      message(FATAL_ERROR "shadekit_add_shaders: unexpected `shadekit build --list-outputs` line: ${line}")
+    elseif(line MATCHES "\\.d$")
+      list(APPEND depfiles_${program} "${line}")
+    else()
+      list(APPEND files_${program} "${line}")
+    endif()
+    string(APPEND listing_${program} "${line}\n")
+  endforeach()
+
   set(all "")
   foreach(program IN LISTS programs)
-    # One manifest per program, so one command builds one program (shadekit build has no
-    # option to pick a program). Written only when its text changes: editing one program
-    # of the manifest rebuilds that program alone.
-    set(pm "${work}/${program}.toml")
-    set(content "# Generated by shadekit_add_shaders from ${manifest}: program ${program}. Do not edit.\n")
-    string(APPEND content "${M_COMMON}" "${M_PROGRAM_${program}}")
+    if(NOT "${out}/${program}.d" IN_LIST depfiles_${program})
+      message(FATAL_ERROR "shadekit_add_shaders: `shadekit build --list-outputs` names no ${out}/${program}.d")
+    endif()
+    # The program's listing, rewritten only when its text changes: its SETTINGS line changes
+    # with the manifest's tables (its own, not the other programs') and the arguments. What
+    # the command depends on, so a manifest edit rebuilds the programs it changed alone.
+    set(stamp "${work}/${program}.outputs")
     set(old "")
-    if(EXISTS "${pm}")
-      file(READ "${pm}" old)
+    if(EXISTS "${stamp}")
+      file(READ "${stamp}" old)
     endif()
-    if(NOT old STREQUAL content)
-      file(WRITE "${pm}" "${content}")
+    if(NOT old STREQUAL listing_${program})
+      file(WRITE "${stamp}" "${listing_${program}}")
     endif()
-
-    set(targets ${SK_TARGETS})
-    if(NOT targets)
-      set(targets ${M_PROGRAM_${program}_TARGETS})
-    endif()
-    if(NOT targets)
-      set(targets ${M_TARGETS})
-    endif()
-    list(REMOVE_DUPLICATES targets)
-    _shadekit_program_outputs("${out}" ${program} "${targets}" ${want_SPIRV} ${want_VULKAN} ${want_REFLECTION}
-                              ${want_HEADER} files)
     add_custom_command(
-      OUTPUT ${files}
-      BYPRODUCTS ${files_BYPRODUCTS} "${out}/${program}.d"
-      COMMAND ${env} ${tool} build --manifest "${pm}" --out "${out}" ${args}
-      DEPENDS "${pm}" "${tool}" ${M_PROGRAM_${program}_SOURCES}
+      OUTPUT ${files_${program}}
+      BYPRODUCTS ${depfiles_${program}}
+      COMMAND ${env} ${tool} build --manifest "${manifest}" --program ${program} --out "${out}" ${args}
+      DEPENDS "${stamp}" "${tool}"
       DEPFILE "${out}/${program}.d"
       WORKING_DIRECTORY "${manifest_dir}"
       COMMENT "shadekit: program ${program} (${target}${suffix})"
       VERBATIM)
-    list(APPEND all ${files})
+    list(APPEND all ${files_${program}})
   endforeach()
 
   add_custom_target(${target}_shaders${suffix} DEPENDS ${all})
   add_dependencies(${target} ${target}_shaders${suffix})
-  if(want_HEADER)
+  # Headers listed (in OUTPUT_DIR/include): that folder on the target's include path.
+  set(want_header FALSE)
+  foreach(f IN LISTS all)
+    get_filename_component(d "${f}" DIRECTORY)
+    if(d STREQUAL "${out}/include")
+      set(want_header TRUE)
+      break()
+    endif()
+  endforeach()
+  if(want_header)
     get_target_property(type ${target} TYPE)
     if(type STREQUAL "UTILITY")
       set(scope "")  # a custom target compiles nothing

@@ -39,3 +39,7 @@ add_test(NAME engine_stripped_outputs
          COMMAND ${engine_checks}/stripped_outputs.sh $<TARGET_FILE:shadekit> ${PROJECT_SOURCE_DIR}
                  ${PROJECT_SOURCE_DIR}/docs/reflection.schema.json)
 set_tests_properties(engine_stripped_outputs PROPERTIES TIMEOUT 600 PROCESSORS 2)
+
+# shadekit build --list-outputs against the build itself (glslang only, at test time).
+shadekit_gtest(list_outputs_tests SOURCES list_outputs_test.cpp LIBS fmt::fmt)
+add_dependencies(list_outputs_tests shadekit)

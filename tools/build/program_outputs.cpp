@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 
 #include "common/source_file.h"
 #include "strip/strip.h"
@@ -10,6 +11,7 @@
 #include "validate/mesa_check.h"
 
 namespace sk {
+namespace fs = std::filesystem;
 
 OutputOptions merged_outputs(const OutputOptions& m, const OutputOptions& c) {
   OutputOptions o;
@@ -20,6 +22,53 @@ OutputOptions merged_outputs(const OutputOptions& m, const OutputOptions& c) {
   o.vulkan = m.vulkan || c.vulkan;
   return o;
 }
+
+bool writes_spirv(const Target& t, bool spirv) { return spirv && !t.es && t.version >= 330; }
+
+bool writes_vulkan_spirv(const Target& t, const OutputOptions& o) {
+  return o.vulkan && t.vulkan_spirv() && t.uniform_blocks();
+}
+
+std::vector<PlannedOutput> target_outputs(const fs::path& out_dir, const std::string& program, const Target& t,
+                                          const OutputPlan& plan) {
+  std::vector<PlannedOutput> out;
+  const fs::path dir = out_dir / t.name();
+  for (std::size_t s = 0; s < std::size(kPlannedStages); ++s) {
+    const std::string base = fmt::format("{}.{}", program, stage_extension(kPlannedStages[s]));
+    out.push_back({OutputKind::Stage, dir / base, s});
+    out.push_back({OutputKind::LineMap, dir / (base + ".map.json"), s});
+    if (writes_spirv(t, plan.spirv)) out.push_back({OutputKind::Spirv, dir / (base + ".spv"), s});
+    if (writes_vulkan_spirv(t, plan.outputs)) out.push_back({OutputKind::VulkanSpirv, dir / (base + ".vk.spv"), s});
+    if (plan.depfile) out.push_back({OutputKind::StageDepfile, dir / (base + ".d"), s});
+  }
+  if (plan.outputs.reflection) out.push_back({OutputKind::Reflection, dir / (program + ".reflect.json")});
+  return out;
+}
+
+fs::path header_output(const fs::path& out_dir, const std::string& program) {
+  return out_dir / "include" / (program + ".h");
+}
+
+fs::path program_depfile_output(const fs::path& out_dir, const std::string& program) {
+  return out_dir / (program + ".d");
+}
+
+std::vector<PlannedOutput> planned_program_outputs(const fs::path& out_dir, const std::string& program,
+                                                   const std::vector<Target>& targets, const OutputPlan& plan) {
+  std::vector<PlannedOutput> out;
+  std::vector<Target> seen;
+  for (const auto& t : targets) {
+    if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
+    seen.push_back(t);
+    auto files = target_outputs(out_dir, program, t, plan);
+    out.insert(out.end(), files.begin(), files.end());
+  }
+  if (plan.outputs.header) out.push_back({OutputKind::Header, header_output(out_dir, program)});
+  if (plan.depfile) out.push_back({OutputKind::ProgramDepfile, program_depfile_output(out_dir, program)});
+  return out;
+}
+
+fs::path absolute_output(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
 
 namespace {
 
@@ -67,7 +116,7 @@ void finish_program(ProgramBuild& pb, const OutputOptions& o, const Defines& def
     // This program's own context: a validator shared by threads may have moved on since.
     if (pb.mesa == Check::Pass && mesa) pb.reflection->mesa = pb.mesa_renderer;
   }
-  if (o.vulkan && pb.target.vulkan_spirv() && pb.target.uniform_blocks())
+  if (writes_vulkan_spirv(pb.target, o))
     glslang_vulkan_spirv(pb.target, stage_texts(pb), &pb.vulkan_spirv, diags);
 }
 

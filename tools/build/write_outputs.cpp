@@ -1,11 +1,15 @@
 // write_package: every output rendered in memory first, then each file replaced atomically,
-// so a failed build or a full disk never leaves a half-written output.
+// so a failed build or a full disk never leaves a half-written output. The files are the
+// ones build/program_outputs.h plans (what `shadekit build --list-outputs` prints).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <set>
 
 #include "build/package_build.h"
+#include "build/program_outputs.h"
 #include "common/source_file.h"
 #include "header/cpp_header.h"
 
@@ -35,6 +39,13 @@ bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile,
     *err = "the build has errors: nothing was written";
     return false;
   }
+  // What is written is what build/program_outputs.h plans. The build does not record
+  // --spirv: it made OpenGL SPIR-V when asked and a target has it, so "some program has
+  // SPIR-V" plans the same files.
+  OutputPlan plan;
+  plan.spirv = std::any_of(b.programs.begin(), b.programs.end(), [](const ProgramBuild& pb) { return !pb.spirv.empty(); });
+  plan.outputs = b.outputs;
+  plan.depfile = depfile;
   std::vector<std::pair<fs::path, std::string>> files;
   // Per program: every output and every input, for DIR/<program>.d.
   std::map<std::string, std::pair<std::vector<fs::path>, std::set<fs::path>>> per_program;
@@ -44,43 +55,77 @@ bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile,
     files.emplace_back(std::move(p), std::move(content));
   };
   for (const auto& pb : b.programs) {
-    fs::path dir = out_dir / pb.target.name();
     auto& inputs = per_program[pb.program].second;
-    for (std::size_t s = 0; s < pb.stages.size(); ++s) {
-      const Variant& v = pb.stages[s];
-      std::string base = fmt::format("{}.{}", pb.program, stage_extension(v.stage));
-      add(pb.program, dir / base, v.text);
-      add(pb.program, dir / (base + ".map.json"), v.map.to_json(base));
-      if (s < pb.spirv.size()) add(pb.program, dir / (base + ".spv"), words_bytes(pb.spirv[s]));
-      if (s < pb.vulkan_spirv.size()) add(pb.program, dir / (base + ".vk.spv"), words_bytes(pb.vulkan_spirv[s]));
-      inputs.insert(v.dependencies.begin(), v.dependencies.end());
-      if (depfile) {
-        std::string rule = depfile_escape(display_path(fs::absolute(dir / base))) + ":";
-        for (const auto& d : v.dependencies) rule += " " + depfile_escape(display_path(d));
-        files.emplace_back(dir / (base + ".d"), rule + "\n");
+    // Each planned file from what the build made; anything missing or left over means the
+    // plan and the build disagree.
+    bool fits = pb.stages.size() == std::size(kPlannedStages);
+    for (std::size_t s = 0; fits && s < pb.stages.size(); ++s) fits = pb.stages[s].stage == kPlannedStages[s];
+    std::size_t spirv = 0, vulkan = 0;
+    std::vector<fs::path> stage_path(pb.stages.size());
+    for (const PlannedOutput& f : target_outputs(out_dir, pb.program, pb.target, plan)) {
+      if (!fits) break;
+      const Variant& v = pb.stages[f.stage];
+      switch (f.kind) {
+        case OutputKind::Stage:
+          stage_path[f.stage] = f.path;
+          add(pb.program, f.path, v.text);
+          inputs.insert(v.dependencies.begin(), v.dependencies.end());
+          break;
+        case OutputKind::LineMap:
+          add(pb.program, f.path, v.map.to_json(stage_path[f.stage].filename().string()));
+          break;
+        case OutputKind::Spirv:
+          fits = f.stage < pb.spirv.size();
+          if (fits) add(pb.program, f.path, words_bytes(pb.spirv[f.stage]));
+          ++spirv;
+          break;
+        case OutputKind::VulkanSpirv:
+          fits = f.stage < pb.vulkan_spirv.size();
+          if (fits) add(pb.program, f.path, words_bytes(pb.vulkan_spirv[f.stage]));
+          ++vulkan;
+          break;
+        case OutputKind::StageDepfile: {
+          std::string rule = depfile_escape(display_path(fs::absolute(stage_path[f.stage]))) + ":";
+          for (const auto& d : v.dependencies) rule += " " + depfile_escape(display_path(d));
+          files.emplace_back(f.path, rule + "\n");
+          break;
+        }
+        case OutputKind::Reflection:
+          fits = pb.reflection.has_value();
+          if (fits) add(pb.program, f.path, reflection_json(*pb.reflection));
+          break;
+        case OutputKind::Header:
+        case OutputKind::ProgramDepfile:
+          break;  // per program, below
       }
     }
-    if (pb.reflection && b.outputs.reflection)
-      add(pb.program, dir / (pb.program + ".reflect.json"), reflection_json(*pb.reflection));
-    if (pb.reflection && b.outputs.header && pb.stages.size() == 2) {
+    fits = fits && spirv == pb.spirv.size() && vulkan == pb.vulkan_spirv.size() &&
+           (!plan.outputs.header || pb.reflection);
+    if (!fits) {
+      *err = fmt::format("internal error: what the build made of program '{}' for target {} is not what "
+                         "build/program_outputs.h plans to write: nothing was written",
+                         pb.program, pb.target.name());
+      return false;
+    }
+    if (plan.outputs.header) {
       HeaderInput& h = headers[pb.program];
       h.program = pb.program;
       h.manifest = b.manifest;
       h.targets.push_back({*pb.reflection, pb.stages[0].text, pb.stages[1].text, pb.spirv, pb.vulkan_spirv});
     }
   }
-  for (const auto& [name, h] : headers) add(name, out_dir / "include" / (name + ".h"), cpp_header(h));
+  for (const auto& [name, h] : headers) add(name, header_output(out_dir, name), cpp_header(h));
   if (depfile) {
     // One rule per program naming all its outputs: what a build system's single command per
     // program (the CMake package's) depends on. Absolute paths, which Ninja and Make read the
     // same from any folder; inputs sorted for byte-identical files.
-    auto abs = [](const fs::path& p) { return depfile_escape(fs::absolute(p).lexically_normal().generic_string()); };
+    auto abs = [](const fs::path& p) { return depfile_escape(absolute_output(p).generic_string()); };
     for (const auto& [name, io] : per_program) {
       std::string rule;
       for (const auto& o : io.first) rule += (rule.empty() ? "" : " \\\n ") + abs(o);
       rule += ":";
       for (const auto& d : io.second) rule += " \\\n " + abs(d);
-      files.emplace_back(out_dir / (name + ".d"), rule + "\n");
+      files.emplace_back(program_depfile_output(out_dir, name), rule + "\n");
     }
   }
   for (const auto& [path, content] : files)

@@ -3,14 +3,17 @@
 
 #include <algorithm>
 
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "build/package_build.h"
 #include "build/program_outputs.h"
 #include "cli/commands.h"
+#include "common/toml_input.h"
 #include "scene/report.h"
 #include "validate/mesa_check.h"
 #include "watch/build_watch.h"
@@ -34,7 +37,96 @@ struct BuildArgs {
   bool bake_constants = false;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // -j
   bool watch = false;  // --watch: rebuild what an edit affects until interrupted (watch/build_watch.h)
+  bool list_outputs = false;  // --list-outputs: print the files the build would write, build nothing
 };
+
+// The manifest with only the --program ones (in its order); a name it lacks is a usage error.
+Manifest load_selected(const BuildArgs& a) {
+  Manifest m = load_manifest(a.manifest);
+  if (a.programs.empty()) return m;
+  std::string known;
+  for (const auto& p : m.programs) known += (known.empty() ? "" : " ") + p.name;
+  for (const auto& n : a.programs)
+    if (std::none_of(m.programs.begin(), m.programs.end(), [&](const ProgramSpec& p) { return p.name == n; }))
+      throw InputError{{m.display, 0, 0, Severity::Error,
+                        fmt::format("no program '{}' in the manifest (its programs: {})", n, known), "cli"}};
+  std::erase_if(m.programs, [&](const ProgramSpec& p) {
+    return std::find(a.programs.begin(), a.programs.end(), p.name) == a.programs.end();
+  });
+  return m;
+}
+
+// The build's options from the command line; the --no-* ones turn the manifest's [build]
+// settings off in m.
+BuildOptions build_options(const BuildArgs& a, Manifest& m) {
+  BuildOptions o;
+  o.targets = parse_targets(a.targets);
+  o.defines = parse_defines(a.defines);
+  for (const auto& i : a.includes) o.include_dirs.push_back(fs::absolute(i));
+  o.spirv = a.spirv || m.spirv;
+  o.outputs = a.outputs;
+  const OutputOptions& off = a.outputs_off;
+  m.outputs.uniform_blocks = m.outputs.uniform_blocks && !off.uniform_blocks;
+  m.outputs.strip = m.outputs.strip && !off.strip;
+  m.outputs.reflection = m.outputs.reflection && !off.reflection;
+  m.outputs.header = m.outputs.header && !off.header;
+  // Vulkan SPIR-V needs blocks: loose uniforms asked here turn the manifest's Vulkan off too.
+  m.outputs.vulkan = m.outputs.vulkan && !off.vulkan && !off.uniform_blocks;
+  o.jobs = a.jobs;
+  return o;
+}
+
+std::uint64_t fnv1a64(const std::string& s) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// --list-outputs: per program a line "# program NAME SETTINGS", then the absolute path of
+// every file the build would write (build/program_outputs.h), one a line. SETTINGS hashes all
+// a build of that program reads besides its sources: the manifest's tables (the other
+// programs' left out, comments and layout ignored: toml++ writes them again), the working
+// folder and the options that change what is written or whether it is.
+std::string list_outputs(const BuildArgs& a, const Manifest& m, const BuildOptions& o) {
+  OutputPlan plan;
+  plan.spirv = o.spirv;
+  plan.outputs = merged_outputs(m.outputs, o.outputs);
+  plan.depfile = a.depfile;
+  if (plan.outputs.vulkan && !plan.outputs.uniform_blocks)
+    throw InputError{{m.display, 0, 0, Severity::Error,
+                      "Vulkan SPIR-V needs the uniform-block build: set uniform_blocks = true in [build] or pass "
+                      "--uniform-blocks",
+                      "build"}};
+  toml::table root = read_toml_file(m.path, m.display, "manifest");
+  toml::array tables = *root["program"].as_array();  // load_manifest checked the shapes
+  root.erase("program");
+  std::ostringstream common;
+  common << toml::toml_formatter{root} << "\n";
+  common << "cwd " << fs::current_path().generic_string() << "\nmanifest " << m.path.generic_string() << "\nout "
+         << absolute_output(a.out).generic_string() << "\ntargets";
+  for (const auto& t : o.targets) common << " " << t.name();
+  common << "\ndefines";
+  for (const auto& [k, v] : o.defines) common << " " << k << "=" << v;
+  common << "\ninclude_dirs";
+  for (const auto& i : o.include_dirs) common << " " << i.lexically_normal().generic_string();
+  const OutputOptions& w = plan.outputs;
+  common << fmt::format("\nspirv {} depfile {} mesa {} uniform_blocks {} strip {} reflection {} header {} vulkan {}\n",
+                        plan.spirv, plan.depfile, !a.no_mesa, w.uniform_blocks, w.strip, w.reflection, w.header,
+                        w.vulkan);
+  std::string text;
+  for (const auto& p : m.programs) {
+    std::ostringstream settings;
+    settings << common.str();
+    for (const auto& t : tables)
+      if (const toml::table* pt = t.as_table(); pt && (*pt)["name"].value_or(std::string()) == p.name)
+        settings << toml::toml_formatter{*pt} << "\n";
+    text += fmt::format("# program {} {:016x}\n", p.name, fnv1a64(settings.str()));
+    const auto& targets = o.targets.empty() ? m.targets_of(p) : o.targets;
+    for (const auto& f : planned_program_outputs(a.out, p.name, targets, plan))
+      text += absolute_output(f.path).generic_string() + "\n";
+  }
+  return text;
+}
 
 void print_table(const PackageBuild& b, const std::vector<Target>& targets, bool mesa) {
   std::size_t w = 8;
@@ -99,18 +191,25 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_flag("--no-reflect", args->outputs_off.reflection, "No reflection JSON even if the manifest asks for it")->excludes(rf);
   cmd->add_flag("--no-header", args->outputs_off.header, "No C++ header even if the manifest asks for it")->excludes(hd);
   cmd->add_flag("--no-vulkan", args->outputs_off.vulkan, "No Vulkan SPIR-V even if the manifest asks for it")->excludes(vk);
-  cmd->add_flag("--watch", args->watch,
+  CLI::Option* wa = cmd->add_flag("--watch", args->watch,
                 "After building, rebuild the programs an edit affects, until SIGINT/SIGTERM (docs/api.md)");
   cmd->add_option("-j,--jobs", args->jobs, "Programs validated at once (default: the core count; 1: one at a time)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--scene", args->scene, "Build the specialized programs of a scene.toml (docs/scenes.md)");
+  CLI::Option* sc = cmd->add_option("--scene", args->scene, "Build the specialized programs of a scene.toml (docs/scenes.md)");
   cmd->add_flag("--bake-constants", args->bake_constants, "With --scene: fold fixed parameter values in as constants");
   cmd->add_option("--cost", args->cost,
                   "With --scene: formulation cost by callgrind instructions (deterministic), wall-clock ns, or auto "
                   "(callgrind when valgrind is here)")
       ->check(CLI::IsMember({"auto", "callgrind", "wall"}))
       ->capture_default_str();
+  cmd->add_flag("--list-outputs", args->list_outputs,
+                "Build and validate nothing (only the manifest is read): print the files this build would write, "
+                "per program a line '# program NAME SETTINGS' then one absolute path a line (.d files with "
+                "--depfile). SETTINGS, 16 hex digits, changes with the manifest's tables (the other programs' "
+                "aside), the working folder and the options (docs/cmake.md)")
+      ->excludes(sc)
+      ->excludes(wa);
   cmd->callback([args, &common, exit_code] {
     if (!args->scene.empty()) {
       SceneBuildOptions so;
@@ -149,34 +248,12 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       *exit_code = input_error ? 2 : wrote ? exit_code_for(sb.diags) : 1;
       return;
     }
-    Manifest m = load_manifest(args->manifest);
-    if (!args->programs.empty()) {
-      // Only the programs named, in the manifest's order; a name it lacks is a usage error.
-      std::string known;
-      for (const auto& p : m.programs) known += (known.empty() ? "" : " ") + p.name;
-      for (const auto& n : args->programs)
-        if (std::none_of(m.programs.begin(), m.programs.end(), [&](const ProgramSpec& p) { return p.name == n; }))
-          throw InputError{{m.display, 0, 0, Severity::Error,
-                            fmt::format("no program '{}' in the manifest (its programs: {})", n, known), "cli"}};
-      std::erase_if(m.programs, [&](const ProgramSpec& p) {
-        return std::find(args->programs.begin(), args->programs.end(), p.name) == args->programs.end();
-      });
+    Manifest m = load_selected(*args);
+    BuildOptions o = build_options(*args, m);
+    if (args->list_outputs) {
+      std::cout << list_outputs(*args, m, o) << std::flush;
+      return;
     }
-    BuildOptions o;
-    o.targets = parse_targets(args->targets);
-    o.defines = parse_defines(args->defines);
-    for (const auto& i : args->includes) o.include_dirs.push_back(fs::absolute(i));
-    o.spirv = args->spirv || m.spirv;
-    o.outputs = args->outputs;
-    // A --no-* option turns the manifest's [build] setting off for this build.
-    const OutputOptions& off = args->outputs_off;
-    m.outputs.uniform_blocks = m.outputs.uniform_blocks && !off.uniform_blocks;
-    m.outputs.strip = m.outputs.strip && !off.strip;
-    m.outputs.reflection = m.outputs.reflection && !off.reflection;
-    m.outputs.header = m.outputs.header && !off.header;
-    // Vulkan SPIR-V needs blocks: loose uniforms asked here turn the manifest's Vulkan off too.
-    m.outputs.vulkan = m.outputs.vulkan && !off.vulkan && !off.uniform_blocks;
-    o.jobs = args->jobs;
     std::unique_ptr<MesaValidator> mesa;
     if (!args->no_mesa) {
       mesa = std::make_unique<MesaValidator>();

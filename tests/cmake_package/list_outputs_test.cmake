@@ -1,0 +1,156 @@
+# cmake -DSHADEKIT=<the built tool> -DFUNCTIONS=cmake/shadekitFunctions.cmake -DFIXTURE=fixture
+#       -DSOURCE_DIR=<the project> -DWORK=<scratch folder> -P list_outputs_test.cmake
+# `shadekit build --list-outputs` against what `shadekit build` writes with the same options
+# (the fixture's TOML forms and the bundled package), and shadekit_add_shaders, which takes its
+# programs and outputs from that listing, in a scratch project built with the real commands.
+set(passed 0)
+set(failed 0)
+function(_record ok what detail)
+  if(ok)
+    math(EXPR n "${passed} + 1")
+    set(passed ${n} PARENT_SCOPE)
+    message("ok   ${what}")
+  else()
+    math(EXPR n "${failed} + 1")
+    set(failed ${n} PARENT_SCOPE)
+    message("FAIL ${what}: ${detail}")
+  endif()
+endfunction()
+macro(_propagate)
+  set(passed ${passed} PARENT_SCOPE)
+  set(failed ${failed} PARENT_SCOPE)
+endmacro()
+function(expect what actual expected)  # [what the command printed, shown on failure]
+  if(actual STREQUAL expected)
+    _record(TRUE "${what}" "")
+  else()
+    string(REPLACE ";" "\n  " a "${actual}")
+    string(REPLACE ";" "\n  " e "${expected}")
+    _record(FALSE "${what}" "got\n  ${a}\nexpected\n  ${e}\n${ARGN}")
+  endif()
+  _propagate()
+endfunction()
+function(expect_match what text regex)
+  if(text MATCHES "${regex}")
+    _record(TRUE "${what}" "")
+  else()
+    _record(FALSE "${what}" "no match for '${regex}' in:\n${text}")
+  endif()
+  _propagate()
+endfunction()
+
+# Every file under <dir>, sorted; <out>_DEPFILES the .d ones, <out>_OTHER the rest.
+function(files_under dir out)
+  file(GLOB_RECURSE found LIST_DIRECTORIES false "${dir}/*")
+  list(SORT found)
+  set(d ${found})
+  list(FILTER d INCLUDE REGEX "\\.d$")
+  set(o ${found})
+  list(FILTER o EXCLUDE REGEX "\\.d$")
+  set(${out} "${found}" PARENT_SCOPE)
+  set(${out}_DEPFILES "${d}" PARENT_SCOPE)
+  set(${out}_OTHER "${o}" PARENT_SCOPE)
+endfunction()
+
+set(tmp "${WORK}/list-outputs-test")
+file(REMOVE_RECURSE "${tmp}")
+file(MAKE_DIRECTORY "${tmp}")
+# The fixture with the project's glsl/ as its absolute paths.
+file(COPY "${FIXTURE}/glsl" DESTINATION "${tmp}/fixture")
+set(GLSL "${SOURCE_DIR}/glsl")
+configure_file("${FIXTURE}/manifest.toml" "${tmp}/fixture/manifest.toml" @ONLY)
+
+# Lists, lists again, builds (glslang only) with the same options, compares.
+function(list_and_build name manifest programs)
+  get_filename_component(dir "${manifest}" DIRECTORY)
+  set(out "${tmp}/out-${name}")
+  set(cmd "${SHADEKIT}" build --manifest "${manifest}" --out "${out}" ${ARGN})
+  execute_process(COMMAND ${cmd} --list-outputs WORKING_DIRECTORY "${dir}" RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE listed ERROR_VARIABLE err)
+  expect("${name}: --list-outputs exits 0" "${rc}" "0" "${err}")
+  execute_process(COMMAND ${cmd} --list-outputs WORKING_DIRECTORY "${dir}" OUTPUT_VARIABLE again)
+  expect("${name}: a second listing is byte-identical" "${again}" "${listed}")
+  if(EXISTS "${out}")
+    _record(FALSE "${name}: the listing writes nothing" "${out} exists")
+  else()
+    _record(TRUE "${name}: the listing writes nothing" "")
+  endif()
+  string(REPLACE "\n" ";" lines "${listed}")
+  set(heads ${lines})
+  list(FILTER heads INCLUDE REGEX "^# ")
+  list(TRANSFORM heads REPLACE "^# program ([^ ]+) [0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f]$" "\\1")
+  expect("${name}: one '# program NAME SETTINGS' line a program, in manifest order" "${heads}" "${programs}")
+  set(paths ${lines})
+  list(FILTER paths EXCLUDE REGEX "^(# .*)?$")
+  set(sorted ${paths})
+  list(SORT sorted)
+  list(REMOVE_DUPLICATES sorted)
+  list(LENGTH paths n)
+  list(LENGTH sorted u)
+  expect("${name}: no file listed twice" "${u}" "${n}")
+  execute_process(COMMAND ${cmd} --no-mesa WORKING_DIRECTORY "${dir}" RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+  expect("${name}: the build succeeds" "${rc}" "0" "${log}")
+  files_under("${out}" found)
+  expect("${name}: the build writes exactly the ${n} files listed" "${found}" "${sorted}")
+  _propagate()
+endfunction()
+
+set(bundled "${SOURCE_DIR}/manifest.toml")
+list_and_build(fixture "${tmp}/fixture/manifest.toml" "first;second-one" --depfile)
+list_and_build(fixture-picked "${tmp}/fixture/manifest.toml" "second-one" --program second-one --no-reflect
+               --target 420 --target 330 --target 420)
+list_and_build(bundled-spirv "${bundled}" "lambert;toon" --depfile --strip --spirv --program toon --program lambert
+               --target 120 --target 330 --target 450 --target 300es)
+list_and_build(bundled-loose "${bundled}" "gouraud" --program gouraud --no-uniform-blocks --target 450 --target 310es)
+
+# shadekit_add_shaders in a scratch project: what it declares is what its commands write.
+file(MAKE_DIRECTORY "${tmp}/project")
+file(WRITE "${tmp}/project/CMakeLists.txt" "cmake_minimum_required(VERSION 3.25)
+project(list_outputs_test LANGUAGES NONE)
+set(SHADEKIT_EXECUTABLE \"${SHADEKIT}\")
+include(\"${FUNCTIONS}\")
+add_custom_target(shaders ALL)
+shadekit_add_shaders(shaders MANIFEST \"\${MANIFEST}\" SPIRV NO_MESA JOBS 1 OUTPUTS_VAR outputs)
+list(JOIN outputs \"\\n\" text)
+file(WRITE \"\${CMAKE_BINARY_DIR}/outputs.txt\" \"\${text}\\n\")
+")
+set(generator "")
+find_program(NINJA ninja)
+if(NINJA)
+  set(generator -G Ninja)
+endif()
+execute_process(COMMAND "${CMAKE_COMMAND}" -S "${tmp}/project" -B "${tmp}/project-build" ${generator}
+                        "-DMANIFEST=${tmp}/fixture/manifest.toml"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+expect("shadekit_add_shaders: configure" "${rc}" "0" "${log}")
+file(STRINGS "${tmp}/project-build/outputs.txt" declared)
+list(SORT declared)
+execute_process(COMMAND "${CMAKE_COMMAND}" --build "${tmp}/project-build" RESULT_VARIABLE rc OUTPUT_VARIABLE log
+                ERROR_VARIABLE log)
+expect("shadekit_add_shaders: build" "${rc}" "0" "${log}")
+expect_match("shadekit_add_shaders: a command for first" "${log}" "shadekit: program first \\(shaders\\)")
+expect_match("shadekit_add_shaders: a command for second-one" "${log}" "shadekit: program second-one \\(shaders\\)")
+files_under("${tmp}/project-build/shadekit/shaders" written)
+expect("shadekit_add_shaders: the files written besides depfiles are OUTPUTS_VAR" "${written_OTHER}" "${declared}")
+expect("shadekit_add_shaders: the depfiles are one a stage and one a program"
+       "${written_DEPFILES}" "${tmp}/project-build/shadekit/shaders/120/first.frag.d;${tmp}/project-build/shadekit/shaders/120/first.vert.d;${tmp}/project-build/shadekit/shaders/300es/second-one.frag.d;${tmp}/project-build/shadekit/shaders/300es/second-one.vert.d;${tmp}/project-build/shadekit/shaders/330/second-one.frag.d;${tmp}/project-build/shadekit/shaders/330/second-one.vert.d;${tmp}/project-build/shadekit/shaders/420/second-one.frag.d;${tmp}/project-build/shadekit/shaders/420/second-one.vert.d;${tmp}/project-build/shadekit/shaders/450/first.frag.d;${tmp}/project-build/shadekit/shaders/450/first.vert.d;${tmp}/project-build/shadekit/shaders/first.d;${tmp}/project-build/shadekit/shaders/second-one.d")
+expect_match("shadekit_add_shaders: .spv for 3.30 and up, .vk.spv for core 4.20 and up" "${declared}"
+             "/330/second-one.frag.spv;.*/420/second-one.vert.vk.spv;")
+
+# A manifest error fails configure with the tool's one FILE:LINE:COL message.
+file(WRITE "${tmp}/broken/broken.toml" "[package]\nname = \"broken\"\nversion = \"1\"\n[[program]]\nname = \"p\"\nvertx = \"a.vert\"\n")
+execute_process(COMMAND "${SHADEKIT}" build --manifest broken.toml --list-outputs WORKING_DIRECTORY "${tmp}/broken"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE listed ERROR_VARIABLE err)
+expect("a manifest error: --list-outputs exits 2" "${rc}" "2")
+expect("a manifest error: one message at FILE:LINE:COL, nothing on stdout"
+       "${err}${listed}" "broken.toml:6:1: error: unknown key 'vertx' in [[program]] (known: name, vertex, fragment, defines, targets)\n")
+execute_process(COMMAND "${CMAKE_COMMAND}" -S "${tmp}/project" -B "${tmp}/project-broken" ${generator}
+                        "-DMANIFEST=${tmp}/broken/broken.toml"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+expect("a manifest error fails configure" "${rc}" "1" "${log}")
+expect_match("... with the tool's message" "${log}" "broken.toml:6:1: error: unknown key 'vertx' in \\[\\[program\\]\\]")
+
+message("${passed} passed, ${failed} failed")
+if(failed)
+  message(FATAL_ERROR "list_outputs_test: ${failed} failed")
+endif()
