@@ -67,6 +67,33 @@ TEST(glContext, AbsurdVersionFailsCleanly) {
   EXPECT_FALSE(error.empty());
 }
 
+// The runner asks each target for the lowest version it needs (120: 3.0 compatibility, 150+:
+// 3.2+ core); drivers answer with their highest version of the profile.
+TEST(glContext, LowestVersionsAreGranted) {
+  SK_GL_CONTEXT_OR_SKIP(compat, osmesa(Profile::Compatibility, 3, 0));
+  EXPECT_GE(compat->major() * 10 + compat->minor(), 30) << compat->version();
+  EXPECT_NE(compat->gl().Lightfv, nullptr);
+  compat.reset();
+  SK_GL_CONTEXT_OR_SKIP(core, osmesa(Profile::Core, 3, 2));
+  EXPECT_GE(core->major() * 10 + core->minor(), 32) << core->version();
+  GLint mask = 0;
+  core->gl().GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  EXPECT_EQ(mask, GL_CONTEXT_CORE_PROFILE_BIT);
+}
+
+// A version beyond the driver: one line that ends with what the driver does offer.
+TEST(glContext, RefusedVersionSaysWhatTheDriverOffers) {
+  for (auto rq : {osmesa(Profile::Core, 4, 6), egl(Profile::Core, 4, 7)}) {
+    std::string error;
+    EXPECT_EQ(create_context(rq, &error), nullptr);
+    if (rq.backend == Backend::EGL && test::egl_environment_missing(error)) continue;
+    EXPECT_NE(error.find("; the driver ("), std::string::npos) << error;
+    EXPECT_NE(error.find("offers at most \""), std::string::npos) << error;
+    EXPECT_NE(error.find("Core Profile"), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
 TEST(glContext, TwoOSMesaContextsSwitch) {
   SK_GL_CONTEXT_OR_SKIP(compat, osmesa(Profile::Compatibility));
   SK_GL_CONTEXT_OR_SKIP(core, osmesa(Profile::Core));

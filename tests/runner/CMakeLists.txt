@@ -35,3 +35,19 @@ add_test(NAME runner/eval_bad_number
                  sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(runner/watchdog_kills_a_hung_shader runner/eval_csv runner/eval_bad_header
                      runner/eval_bad_number PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")
+# E (docs/function-tests.md): S from the double reference, its floor, E's special values.
+shadekit_gtest(runner_tests SOURCES sensitivity_test.cpp LIBS shadekit_core)
+# E alone passes an exact function whose relative error reaches 1e-3 at grazing angles, and
+# the same for a variant against a glsl oracle in the registry; E catches a 1e-5 defect; E
+# without a double reference is an error that says so; the report is the same on every run.
+add_test(NAME runner/e_alone_passes
+         COMMAND sh -c "\"$1\" test -I \"$2\" --failures-dir \"$3\" \"$4\" > \"$3/e_alone.txt\" && grep -q 'E max' \"$3/e_alone.txt\" && ! grep -q 'E n/a' \"$3/e_alone.txt\" && \"$1\" test -I \"$2\" --failures-dir \"$3\" \"$4\" | cmp - \"$3/e_alone.txt\""
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/e_alone_passes.toml)
+add_test(NAME runner/e_catches_a_defect
+         COMMAND sh -c "\"$1\" test -I \"$2\" --failures-dir \"$3\" \"$4\" > \"$3/e_defect.txt\"; grep -q 'cases out of tolerance' \"$3/e_defect.txt\" && grep -q 'worst E: ' \"$3/e_defect.txt\" && tail -n 1 \"$3/e_defect.txt\" | grep -qx '0 passed, 1 failed, 0 skipped'"
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/e_catches_defect.toml)
+add_test(NAME runner/e_needs_a_reference
+         COMMAND sh -c "\"$1\" test -I \"$2\" --failures-dir \"$3\" \"$4\" > \"$3/e_noref.txt\"; grep -q 'tolerance E needs a double reference' \"$3/e_noref.txt\" && grep -q 'FAIL' \"$3/e_noref.txt\""
+                 sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/e_needs_reference.toml)
+set_tests_properties(runner/e_alone_passes runner/e_catches_a_defect runner/e_needs_a_reference
+                     PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")

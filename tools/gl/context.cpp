@@ -126,8 +126,22 @@ std::unique_ptr<Context> create_context(const ContextRequest& request, std::stri
     *err = fmt::format("{}: invalid version", describe(request));
     return nullptr;
   }
-  if (request.backend == Backend::OSMesa) return detail::create_osmesa_context(request, err);
-  return detail::create_egl_context(request, err);
+  auto make = [](const ContextRequest& r, std::string* e) {
+    return r.backend == Backend::OSMesa ? detail::create_osmesa_context(r, e) : detail::create_egl_context(r, e);
+  };
+  auto c = make(request, err);
+  if (c) return c;
+  // Refused: say what the driver does offer for this profile (its answer to the lowest
+  // version), so a version it lacks reads as such ("softpipe offers 3.3 (Core Profile)").
+  ContextRequest low = request;
+  low.major = request.profile == Profile::Core ? 3 : 2;
+  low.minor = request.profile == Profile::Core ? 2 : request.profile == Profile::ES ? 0 : 1;
+  if (low.major * 100 + low.minor < request.major * 100 + request.minor) {
+    std::string ignored;
+    if (auto probe = make(low, &ignored))
+      *err += fmt::format("; the driver ({}) offers at most \"{}\"", probe->renderer(), probe->version());
+  }
+  return nullptr;
 }
 
 }  // namespace sk::gl

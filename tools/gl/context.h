@@ -73,8 +73,10 @@ class Context {
 };
 
 // Creates and makes current a context. On failure returns nullptr and sets *error to one
-// line (library missing, display or context refused, version unavailable, ...). Never
-// throws or aborts.
+// line (library missing, display or context refused, version unavailable, ...); where the
+// version was refused but the profile's lowest version is not, the line ends with what the
+// driver offers ("; the driver (softpipe) offers at most \"3.3 (Core Profile) Mesa 22.3.6\"").
+// Never throws or aborts.
 std::unique_ptr<Context> create_context(const ContextRequest& request, std::string* error);
 
 // Whether this process has ever made a context. Mesa's state then stays in the process: a

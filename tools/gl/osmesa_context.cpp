@@ -98,8 +98,9 @@ std::unique_ptr<Context> create_osmesa_context(const ContextRequest& r, std::str
       0};
   OSMesaContext ctx = api->CreateContextAttribs(attribs, nullptr);
   if (!ctx) {
-    *error = describe(r) + ": OSMesaCreateContextAttribs failed (version/profile not available;"
-                           " OSMesa offers compatibility 2.1-4.5 and core 3.2-4.5)";
+    // create_context() adds what the driver offers (llvmpipe: compatibility 2.1-4.5 and
+    // core 3.2-4.5; softpipe: 3.3 of either).
+    *error = describe(r) + ": OSMesaCreateContextAttribs failed (version/profile not available)";
     return nullptr;
   }
   auto c = std::make_unique<OSMesaContextImpl>(r, api, ctx);

@@ -117,13 +117,22 @@ gl::ContextRequest context_for(const Target& t, gl::Backend backend, int device)
   gl::ContextRequest rq;
   rq.backend = backend;
   rq.device = device;
+  // The lowest version that has the target's GLSL and what the runner needs besides:
+  // RGBA32F textures and render targets (GL 3.0, ES 3.0). A driver may give more, never less.
   if (t.es) {
     rq.backend = gl::Backend::EGL;
     rq.profile = gl::Profile::ES;
+    rq.major = 3;                                               // 1.00 and 3.00 -> ES 3.0
+    rq.minor = t.version >= 300 ? (t.version - 300) / 10 : 0;   // 3.x0 -> ES 3.x
+    return rq;
+  }
+  rq.profile = t.legacy_builtins() ? gl::Profile::Compatibility : gl::Profile::Core;
+  if (t.version >= 330) {        // 3.30 -> 3.3, 4.x0 -> 4.x
+    rq.major = t.version / 100;
+    rq.minor = t.version % 100 / 10;
+  } else {                       // 1.20 -> 3.0 (GLSL 1.20 needs 2.1), 1.40 -> 3.1, 1.50 -> 3.2
     rq.major = 3;
-    rq.minor = t.version >= 310 ? (t.version - 300) / 10 : 0;
-  } else {
-    rq.profile = t.legacy_builtins() ? gl::Profile::Compatibility : gl::Profile::Core;
+    rq.minor = std::max(0, (t.version - 130) / 10);
   }
   return rq;
 }

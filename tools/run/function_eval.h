@@ -37,8 +37,11 @@ bool make_eval_jobs(const EvalSpec& spec, std::vector<GpuJob>* jobs, std::vector
 bool collect_eval_results(const EvalSpec& spec, const std::vector<GpuJob>& jobs,
                           std::size_t first, std::vector<float>* out, std::string* error);
 
-// The context a target needs on a backend: compatibility for legacy built-ins, core 4.5
-// otherwise, GLES 3 for ES (EGL only).
+// The context a target needs on a backend: the lowest GL version that has the target's GLSL
+// version and RGBA32F textures and render targets (120 -> 3.0 compatibility, 150 -> 3.2 core,
+// 330 -> 3.3, 450 -> 4.5 core; 100es and 300es -> ES 3.0), compatibility profile for legacy
+// built-ins, core otherwise, ES on EGL only. Drivers give their highest version of that
+// profile (Mesa llvmpipe: 4.5; softpipe: 3.3).
 gl::ContextRequest context_for(const Target& t, gl::Backend backend, int device);
 
 }  // namespace sk

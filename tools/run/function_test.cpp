@@ -4,30 +4,17 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstring>
 #include <map>
+#include <memory>
 
-#include "common/huge_pages.h"
-#include "common/source_file.h"
-#include "reference/registry.h"
-#include "run/csv_io.h"
+#include "run/compare.h"
 #include "run/function_eval.h"
 #include "run/inputs.h"
+#include "run/reference_eval.h"
 
 namespace sk {
 
 namespace {
-
-double ulp_distance(float a, float b) {
-  if (std::isnan(a) || std::isnan(b)) return INFINITY;
-  auto key = [](float f) {
-    std::int32_t i;
-    std::memcpy(&i, &f, 4);
-    return i < 0 ? static_cast<std::int64_t>(INT32_MIN) - i : static_cast<std::int64_t>(i);
-  };
-  return static_cast<double>(std::llabs(key(a) - key(b)));
-}
 
 // One test on one target: what to run and what came back.
 struct Plan {
@@ -39,27 +26,22 @@ struct Plan {
   TestOutcome out;
 };
 
-std::string describe_inputs(const FunctionSig& fn, const float* in) {
-  std::string s;
-  int k = 0;
-  for (const auto& p : fn.params) {
-    if (p.out) continue;
-    s += (s.empty() ? "" : " ") + p.name + "=";
-    if (p.type.components > 1) s += "(";
-    for (int c = 0; c < p.type.components; ++c) s += (c ? "," : "") + format_float(in[k++]);
-    if (p.type.components > 1) s += ")";
+// want = the cases' `expected` values; false with *error when one is missing or the wrong size.
+bool oracle_expected(const FunctionTest& t, int rc, int cases, std::vector<double>* want, std::string* error) {
+  if (t.cases.empty()) {
+    *error = "oracle \"expected\" needs [[test.case]] tables with expected = ...";
+    return false;
   }
-  return s;
-}
-
-std::string eval_header(const FunctionSig& fn) {
-  std::string h;
-  for (const auto& p : fn.params) {
-    if (p.out) continue;
-    for (int c = 0; c < p.type.components; ++c)
-      h += (h.empty() ? "" : ",") + (p.type.components == 1 ? p.name : p.name + "." + "xyzw"[c]);
+  want->assign(static_cast<std::size_t>(cases) * rc, 0.0);
+  for (int c = 0; c < cases; ++c) {
+    auto it = t.cases[static_cast<std::size_t>(c)].find("expected");
+    if (it == t.cases[static_cast<std::size_t>(c)].end() || static_cast<int>(it->second.size()) != rc) {
+      *error = fmt::format("case {}: expected needs {} number(s)", c + 1, rc);
+      return false;
+    }
+    for (int i = 0; i < rc; ++i) (*want)[static_cast<std::size_t>(c) * rc + i] = it->second[static_cast<std::size_t>(i)];
   }
-  return h;
+  return true;
 }
 
 // Swaps the L and V parameters of each case (for reciprocity).
@@ -75,111 +57,6 @@ bool swap_lv(const FunctionSig& fn, std::vector<float>* in) {
   for (std::size_t c = 0; c < in->size() / static_cast<std::size_t>(k); ++c)
     for (int i = 0; i < 3; ++i) std::swap((*in)[c * k + l + i], (*in)[c * k + v + i]);
   return true;
-}
-
-void compare(Plan& p, const FunctionSig& fn, const std::vector<float>& gpu,
-             const std::vector<double>& want, const std::vector<float>* swapped_gpu,
-             const RunOptions& o, const std::string& file_stem) {
-  TestOutcome& r = p.out;
-  const FunctionTest& t = *p.test;
-  const int rc = result_components(fn);
-  const int comps = fn.input_components();
-  std::vector<double> rels;
-  reserve_huge(rels, static_cast<std::size_t>(p.spec.cases) * static_cast<std::size_t>(rc));
-  std::vector<Worst> worst;
-  std::vector<int> failing;
-  auto has_prop = [&](const char* prop) { return std::find(t.properties.begin(), t.properties.end(), prop) != t.properties.end(); };
-  // Looked up once: the loop below runs for every case.
-  const bool non_negative = has_prop("non_negative"), finite = has_prop("finite");
-  const bool bounded = has_prop("bounds") && t.bounds.has_value(), brdf = has_prop("reciprocity_brdf");
-  int nl_offset = -1, k = 0;  // N and L, for reciprocity_brdf
-  int n_off = -1;
-  for (const auto& pp : fn.params) {
-    if (pp.out) continue;
-    if (pp.name == "N") n_off = k;
-    if (pp.name == "L") nl_offset = k;
-    k += pp.type.components;
-  }
-  double rel_sum = 0;
-  for (int c = 0; c < p.spec.cases; ++c) {
-    bool bad = false;
-    for (int i = 0; i < rc; ++i) {
-      float g = gpu[static_cast<std::size_t>(c) * rc + i];
-      double w = want[static_cast<std::size_t>(c) * rc + i];
-      if (std::isnan(g)) ++r.nan;
-      if (std::isinf(g)) ++r.inf;
-      if (g < 0) ++r.negative;
-      double err = std::fabs(static_cast<double>(g) - w);
-      double rel = w != 0 ? err / std::fabs(w) : (err == 0 ? 0 : INFINITY);
-      double ulp = ulp_distance(g, static_cast<float>(w));
-      if (std::isnan(w) || std::isnan(g) || std::isinf(g) != std::isinf(w)) { err = rel = ulp = INFINITY; }
-      if (std::isinf(g) && std::isinf(w) && (g > 0) == (w > 0)) err = rel = ulp = 0;
-      bool ok = err <= t.tol.abs || rel <= t.tol.rel || ulp <= t.tol.ulp;
-      if (std::fabs(w) > t.tol.abs) {  // relative statistics where the value is not ~0
-        rels.push_back(rel);
-        rel_sum += std::isfinite(rel) ? rel : 0;
-      }
-      r.max_abs = std::max(r.max_abs, err);
-      r.max_ulp = std::max(r.max_ulp, ulp);
-      if (non_negative && g < 0) ok = false;
-      if (finite && !std::isfinite(g)) ok = false;
-      if (bounded && (g < t.bounds->first || g > t.bounds->second)) ok = false;
-      if (swapped_gpu) {
-        float s = (*swapped_gpu)[static_cast<std::size_t>(c) * rc + i];
-        const float* in = &p.spec.inputs[static_cast<std::size_t>(c) * comps];
-        double a = g, b = s;
-        if (brdf && n_off >= 0 && nl_offset >= 0) {
-          // f(L,V)/(N.L) = f(V,L)/(N.V): compare f(L,V) (N.V) with f(V,L) (N.L).
-          double nl = 0, nv = 0;
-          for (int j = 0; j < 3; ++j) nl += in[n_off + j] * in[nl_offset + j];
-          const float* sw = &p.swapped.inputs[static_cast<std::size_t>(c) * comps];
-          for (int j = 0; j < 3; ++j) nv += sw[n_off + j] * sw[nl_offset + j];
-          a = g * nv;
-          b = s * nl;
-        }
-        double d = std::fabs(a - b);
-        if (!(d <= t.tol.abs || d <= t.tol.rel * std::max(std::fabs(a), std::fabs(b)))) {
-          ok = false;
-          ++r.property_failures;
-        }
-      }
-      if (!ok) bad = true;
-      if (worst.size() < 5 || rel > worst.back().rel || !ok) {
-        worst.push_back({describe_inputs(fn, &p.spec.inputs[static_cast<std::size_t>(c) * comps]), g, w,
-                         std::isfinite(rel) ? rel : 1e300});
-        std::sort(worst.begin(), worst.end(), [](const Worst& a, const Worst& b) { return a.rel > b.rel; });
-        if (worst.size() > 5) worst.pop_back();
-      }
-    }
-    if (bad) failing.push_back(c);
-  }
-  r.cases = p.spec.cases;
-  r.failures = static_cast<int>(failing.size());
-  if (!rels.empty()) {
-    auto p99 = rels.begin() + static_cast<std::ptrdiff_t>(
-                   std::min(rels.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(rels.size()))));
-    std::nth_element(rels.begin(), p99, rels.end());
-    r.p99_rel = *p99;
-    r.max_rel = *std::max_element(p99, rels.end());
-    r.mean_rel = rel_sum / static_cast<double>(rels.size());
-  }
-  r.worst = worst;
-  r.verdict = failing.empty() ? TestOutcome::Pass : TestOutcome::Fail;
-  if (!failing.empty()) {
-    r.message = fmt::format("{} of {} cases out of tolerance", failing.size(), r.cases);
-    std::string csv = "# failing cases of " + t.name + " on " + p.target.name() + "; replay with shadekit eval\n" + eval_header(fn) + "\n";
-    for (int c : failing) {
-      const float* in = &p.spec.inputs[static_cast<std::size_t>(c) * comps];
-      for (int j = 0; j < comps; ++j) csv += (j ? "," : "") + format_float(in[j]);
-      csv += "\n";
-    }
-    std::string name = file_stem + "." + t.name + "." + p.target.name() + ".failed.csv";
-    for (char& ch : name)
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_') ch = '_';
-    std::filesystem::path path = o.failures_dir / name;
-    std::string err;
-    if (write_file_atomic(path, csv, &err)) r.replay_file = display_path(std::filesystem::absolute(path));
-  }
 }
 
 }  // namespace
@@ -262,6 +139,15 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
     }
   }
   std::map<std::string, GpuRunResult> runs;
+  // Reference values and S, computed once per reference and inputs: every target of a test
+  // has the same inputs, and so has a fast variant's test beside the exact one's (same seed).
+  struct Cached {
+    std::string ref;
+    std::vector<int> offsets;                    // where its parameters are in a case
+    const std::vector<float>* inputs = nullptr;  // a plan's, alive until the end
+    std::unique_ptr<RefValues> values;
+  };
+  std::vector<Cached> ref_cache;
   for (auto& [key, js] : jobs) {
     GpuOptions go;
     bool found = false;
@@ -287,7 +173,8 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
     const GpuRunResult& run = runs[key];
     if (!run.context_ok) {
       r.verdict = TestOutcome::Skip;
-      r.message = "no GL context: " + run.context_error;
+      r.message = fmt::format("no GL context for target {} (#version {}): {}", p->target.name(),
+                              p->target.version_line().substr(9), run.context_error);
       results.push_back(r);
       continue;
     }
@@ -303,60 +190,56 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
       continue;
     }
     const FunctionSig& fn = p->spec.fn;
-    const int rc = result_components(fn);
-    std::vector<double> want;
-    assign_huge(want, gpu.size(), 0.0);
     const FunctionTest& t = *p->test;
-    if (t.oracle == "reference") {
-      const ref::RefFunction* rf = ref::find_reference(fn.name);
-      if (!rf) {
-        r.message = fmt::format("no built-in reference for {}: use oracle = \"expected\" or \"glsl:...\"", fn.name);
-        results.push_back(r);
-        continue;
+    // The double reference: the oracle itself, or (glsl:NAME) NAME's, for E.
+    const RefValues* exact = nullptr;
+    std::string ref_error;
+    RefBinding binding;
+    if (t.oracle != "expected" && bind_reference(t.oracle == "reference" ? fn.name : t.oracle.substr(5), fn,
+                                                 &binding, &ref_error)) {
+      for (const auto& e : ref_cache)
+        if (!exact && e.ref == binding.rf->glsl_name && e.offsets == binding.offsets && *e.inputs == p->spec.inputs)
+          exact = e.values.get();
+      if (!exact) {
+        ref_cache.push_back({binding.rf->glsl_name, binding.offsets, &p->spec.inputs, std::make_unique<RefValues>()});
+        eval_reference(binding, fn, p->spec.inputs, p->spec.cases, true, ref_cache.back().values.get());
+        exact = ref_cache.back().values.get();
       }
-      // Map the reference's parameters to ours by name.
-      std::vector<int> offs;
-      int total = 0;
-      for (const auto& rp : rf->params) {
-        int k = 0, found = -1;
-        for (const auto& sp : fn.params) {
-          if (sp.out) continue;
-          if (sp.name == rp.name && sp.type.components == rp.components) found = k;
-          k += sp.type.components;
-        }
-        if (found < 0) { err = fmt::format("the reference of {} has parameter '{}' that the GLSL function lacks", fn.name, rp.name); break; }
-        offs.push_back(found);
-        total += rp.components;
-      }
-      if (!err.empty() || rf->result_components != rc) {
-        r.message = err.empty() ? "the reference and the GLSL function return different sizes" : err;
-        results.push_back(r);
-        continue;
-      }
-      const int comps = fn.input_components();
-      std::vector<double> args(static_cast<std::size_t>(total));
-      for (int c = 0; c < p->spec.cases; ++c) {
-        std::size_t a = 0;
-        for (std::size_t i = 0; i < rf->params.size(); ++i)
-          for (int j = 0; j < rf->params[i].components; ++j)
-            args[a++] = p->spec.inputs[static_cast<std::size_t>(c) * comps + offs[i] + j];
-        rf->eval(args.data(), &want[static_cast<std::size_t>(c) * rc]);
-      }
-    } else if (t.oracle == "expected") {
-      if (t.cases.empty()) { r.message = "oracle \"expected\" needs [[test.case]] tables with expected = ..."; results.push_back(r); continue; }
-      for (int c = 0; c < p->spec.cases; ++c) {
-        auto it = t.cases[static_cast<std::size_t>(c)].find("expected");
-        if (it == t.cases[static_cast<std::size_t>(c)].end() || static_cast<int>(it->second.size()) != rc) {
-          r.message = fmt::format("case {}: expected needs {} number(s)", c + 1, rc);
-          break;
-        }
-        for (int i = 0; i < rc; ++i) want[static_cast<std::size_t>(c) * rc + i] = it->second[static_cast<std::size_t>(i)];
-      }
-      if (!r.message.empty()) { results.push_back(r); continue; }
-    } else {
-      for (std::size_t i = 0; i < want.size(); ++i) want[i] = oracle_gpu[i];
     }
-    compare(*p, fn, gpu, want, p->has_swapped ? &swapped : nullptr, o, stem);
+    std::vector<double> want;
+    const std::vector<double>* wanted = &want;
+    if (t.oracle == "reference") {
+      if (!exact) {
+        r.message = ref_error;
+        results.push_back(r);
+        continue;
+      }
+      wanted = &exact->exact;
+    } else if (t.oracle == "expected") {
+      if (!oracle_expected(t, result_components(fn), p->spec.cases, &want, &r.message)) {
+        results.push_back(r);
+        continue;
+      }
+    } else {
+      want.assign(oracle_gpu.begin(), oracle_gpu.end());
+    }
+    if (t.tol.has_E && !exact) {
+      r.message = t.oracle == "expected" ? "tolerance E needs a double reference; oracle \"expected\" has none"
+                                         : "tolerance E needs a double reference: " + ref_error;
+      results.push_back(r);
+      continue;
+    }
+    Comparison c;
+    c.test = &t;
+    c.spec = &p->spec;
+    c.gpu = &gpu;
+    c.want = wanted;
+    if (p->has_swapped) {
+      c.swapped = &p->swapped;
+      c.swapped_gpu = &swapped;
+    }
+    c.exact = exact;
+    compare(c, o.failures_dir, stem, &r);
     results.push_back(r);
   }
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,6 +13,8 @@ namespace sk {
 struct Worst {
   std::string inputs;  // "N=(0,0,1) L=(...)"
   double gpu = 0, expected = 0, rel = 0;
+  double S = 0, E = 0;  // with a double reference: its input sensitivity and the error in S
+  bool fails = false;   // out of tolerance (or a property broken): listed before the others
 };
 
 struct TestOutcome {
@@ -22,6 +24,15 @@ struct TestOutcome {
   int cases = 0;
   double max_rel = 0, p99_rel = 0, mean_rel = 0, max_abs = 0, max_ulp = 0;
   int nan = 0, inf = 0, negative = 0, failures = 0, property_failures = 0;
+  // E = |GPU - double reference| / S over every value (docs/function-tests.md); only where a
+  // double reference exists (oracle "reference", or "glsl:NAME" with NAME in the registry).
+  bool has_E = false;
+  double max_E = 0, p99_E = 0;
+  Worst worst_E;              // the case of max_E
+  // Relative error over the well-conditioned cases (N.L >= 0.05 and, with V, N.V >= 0.05;
+  // values above the absolute tolerance); wc_cases = 0 where the function has no N and L.
+  int wc_cases = 0;
+  double wc_max_rel = 0, wc_p99_rel = 0;
   std::vector<Worst> worst;   // the worst few, worst first
   std::string replay_file;    // failing cases as `shadekit eval` CSV
   double seconds = 0;

@@ -116,11 +116,16 @@ class Loader {
       if (auto* s = t.get("seed")) ft.seed = static_cast<std::uint64_t>(number(*s));
       if (auto* tol = t.get("tolerance")) {
         auto* tt = tol->as_table();
-        if (!tt) fail(*tol, "tolerance = { abs = .., rel = .., ulp = .. }");
-        only(*tt, {"abs", "rel", "ulp"}, "tolerance");
+        if (!tt) fail(*tol, "tolerance = { abs = .., rel = .., ulp = .., E = .. }");
+        only(*tt, {"abs", "rel", "ulp", "E"}, "tolerance");
         if (auto* x = tt->get("abs")) ft.tol.abs = number(*x);
         if (auto* x = tt->get("rel")) ft.tol.rel = number(*x);
         if (auto* x = tt->get("ulp")) ft.tol.ulp = number(*x);
+        if (auto* x = tt->get("E")) {
+          ft.tol.E = number(*x);
+          ft.tol.has_E = true;
+          if (!(ft.tol.E >= 0)) fail(*x, "tolerance E must be >= 0");
+        }
       }
       if (auto* p = t.get("properties")) {
         auto* pa = p->as_array();

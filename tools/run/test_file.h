@@ -26,6 +26,10 @@ struct InputGen {
 
 struct Tolerance {
   double abs = 0, rel = 0, ulp = 0;  // a value passes when any one of them holds
+  // E: |GPU - reference| in units of S, the change the rounding of the inputs alone forces
+  // (docs/function-tests.md); one more alternative of the same "any one holds", off unless set.
+  double E = 0;
+  bool has_E = false;
 };
 
 struct FunctionTest {
