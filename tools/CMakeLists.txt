@@ -26,6 +26,7 @@ foreach(lib shadekit_core shadekit_gl shadekit_reference)
   endif()
 endforeach()
 
+add_subdirectory(albedo)  # shadekit albedo (docs/albedo.md)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
