@@ -19,13 +19,24 @@ std::string without_times(const std::string& s, const std::string& out) {
   return r;
 }
 
+// SHADEKIT_BUILD_WORKERS for the runs of a scope: "processes" (a first build's default),
+// "threads" (what --watch's later builds use), or unset.
+struct WorkersEnv {
+  explicit WorkersEnv(const char* v) {
+    if (v) setenv("SHADEKIT_BUILD_WORKERS", v, 1);
+    else unsetenv("SHADEKIT_BUILD_WORKERS");
+  }
+  ~WorkersEnv() { unsetenv("SHADEKIT_BUILD_WORKERS"); }
+};
+
 // Builds the bundled package (its manifest: every engine output) at -j 1 and -j 4 into two
 // folders and compares every file and everything printed.
-void expect_same_at_any_job_count(const std::string& flags) {
+void expect_same_at_any_job_count(const std::string& flags, const char* workers = nullptr) {
   ft::TempDir tmp;
   const fs::path root = ft::source_dir();
   std::string common = "build --manifest manifest.toml " + flags + " --out ";
   auto serial = run_cli(common + shell_quote((tmp / "j1").string()) + " -j 1", root);
+  WorkersEnv env(workers);
   auto parallel = run_cli(common + shell_quote((tmp / "j4").string()) + " -j 4", root);
   ASSERT_EQ(serial.code, 0) << serial.err << serial.out;
   ASSERT_EQ(parallel.code, 0) << parallel.err << parallel.out;
@@ -41,6 +52,8 @@ void expect_same_at_any_job_count(const std::string& flags) {
 }
 
 TEST(foundationParallelBuild, BundledOutputsSameAtAnyJobCount) { expect_same_at_any_job_count(""); }
+
+TEST(foundationParallelBuild, BundledOutputsSameOnThreads) { expect_same_at_any_job_count("", "threads"); }
 
 TEST(foundationParallelBuild, StrippedOutputsSameAtAnyJobCount) { expect_same_at_any_job_count("--strip"); }
 
@@ -88,6 +101,22 @@ TEST(foundationParallelBuild, ErrorsSameOrderAtAnyJobCountAndNothingWritten) {
     EXPECT_FALSE(fs::exists(p.dir / "j1"));
     EXPECT_FALSE(fs::exists(p.dir / "j4"));
   }
+}
+
+// A worker that dies mid-build (SHADEKIT_BUILD_WORKER_FAULT=kill: the first worker kills
+// itself as it takes its first unit) fails the build with an error naming how it stopped, writes
+// nothing and leaves no worker behind.
+TEST(foundationParallelBuild, AWorkerThatDiesFailsTheBuildAndNothingIsWritten) {
+  ft::TempDir tmp;
+  setenv("SHADEKIT_BUILD_WORKER_FAULT", "kill", 1);
+  auto r = run_cli("build --manifest manifest.toml --out " + shell_quote((tmp / "out").string()) + " -j 2",
+                   ft::source_dir());
+  unsetenv("SHADEKIT_BUILD_WORKER_FAULT");
+  EXPECT_EQ(r.code, 1) << r.err << r.out;
+  EXPECT_NE(r.err.find("manifest.toml: error: a build worker (process "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(") was killed by signal 9 (Killed); not validated: "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "out"));
+  EXPECT_EQ(std::system("pgrep -x shadekit-build >/dev/null"), 256) << "a build worker was left running";
 }
 
 TEST(foundationParallelBuild, JobCountMustBePositive) {

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "build/parallel_build.h"
+#include "build/process_build.h"
 #include "build/program_outputs.h"
 #include "common/source_file.h"
 #include "gl/context.h"
@@ -24,13 +25,16 @@ std::vector<StageText> stage_texts(const ProgramBuild& pb) {
   return st;
 }
 
-void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
-                      std::vector<Diagnostic>* diags) {
-  std::vector<StageText> st = stage_texts(pb);
-  GlslangOutcome g = glslang_validate(pb.target, st, spirv);
+void glslang_validate_program(ProgramBuild& pb, bool spirv, std::vector<Diagnostic>* diags) {
+  GlslangOutcome g = glslang_validate(pb.target, stage_texts(pb), spirv);
   diags->insert(diags->end(), g.diags.begin(), g.diags.end());
   pb.glslang = g.ok ? Check::Pass : Check::Fail;
   pb.spirv = std::move(g.spirv);
+}
+
+void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
+                      std::vector<Diagnostic>* diags) {
+  glslang_validate_program(pb, spirv, diags);
   if (!mesa) {
     pb.mesa_note = "Mesa validation off";
     return;
@@ -39,8 +43,10 @@ void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
 }
 
 void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags) {
-  std::vector<StageText> st = stage_texts(pb);
-  MesaOutcome mo = mesa->validate(pb.target, st);
+  apply_mesa_outcome(pb, mesa->validate(pb.target, stage_texts(pb)), diags);
+}
+
+void apply_mesa_outcome(ProgramBuild& pb, MesaOutcome mo, std::vector<Diagnostic>* diags) {
   pb.mesa = mo.status;
   pb.mesa_note = mo.note;
   pb.nir_instructions = mo.nir_instructions;
@@ -50,7 +56,7 @@ void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Di
   if ((pb.glslang == Check::Pass) != (mo.status == Check::Pass)) {
     const char* yes = pb.glslang == Check::Pass ? "glslang" : "Mesa";
     const char* no = pb.glslang == Check::Pass ? "Mesa" : "glslang";
-    diags->push_back({st.back().label, 0, 0, Severity::Error,
+    diags->push_back({stage_texts(pb).back().label, 0, 0, Severity::Error,
                       fmt::format("validators disagree on program '{}' for target {}: {} accepts "
                                   "it, {} rejects it",
                                   pb.program, pb.target.name(), yes, no),
@@ -61,6 +67,7 @@ void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Di
 PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
   PackageBuild out;
   out.manifest = m.display;
+  out.jobs = std::max(opts.jobs, 1);
   out.outputs = merged_outputs(m.outputs, opts.outputs);
   if (out.outputs.vulkan && !out.outputs.uniform_blocks)
     out.diags.push_back({m.display, 0, 0, Severity::Error,
@@ -88,8 +95,10 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
     }
   // A process that has a GL context validates with Mesa in process (mesa_check.h): one thread.
   bool parallel = opts.jobs > 1 && jobs.size() > 1 && !(opts.mesa && gl::process_has_context());
+  std::optional<ProcessBuild> processes;
   std::optional<ParallelBuild> workers;
-  if (parallel) workers.emplace(opts.jobs, targets, opts.spirv, out.outputs, opts.mesa);
+  if (parallel && build_on_processes(opts)) processes.emplace(opts.jobs, jobs, opts.spirv, out.outputs, opts.mesa);
+  else if (parallel) workers.emplace(opts.jobs, targets, opts.spirv, out.outputs, opts.mesa);
   SourceCache cache;
   std::vector<fs::path> inc = m.include_dirs;
   inc.insert(inc.end(), opts.include_dirs.begin(), opts.include_dirs.end());
@@ -122,12 +131,15 @@ PackageBuild build_package(const Manifest& m, const BuildOptions& opts) {
       if (!parallel) run_build_job(j, opts.spirv, out.outputs, opts.mesa);
     }
   }
+  std::vector<Diagnostic> stopped;  // workers that did not finish
+  if (processes) processes->run(jobs, m.display, &stopped);
   if (workers) workers->run(jobs);
   for (auto& j : jobs) {
     out.diags.insert(out.diags.end(), j.diags.begin(), j.diags.end());
     if (!j.pb.mesa_renderer.empty()) out.mesa_renderer = j.pb.mesa_renderer;
     out.programs.push_back(std::move(j.pb));
   }
+  out.diags.insert(out.diags.end(), stopped.begin(), stopped.end());
   return out;
 }
 

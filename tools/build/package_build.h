@@ -16,6 +16,7 @@
 namespace sk {
 
 class MesaValidator;
+struct MesaOutcome;
 
 struct BuildOptions {
   std::vector<Target> targets;                      // empty: the manifest's
@@ -24,8 +25,9 @@ struct BuildOptions {
   bool spirv = false;
   OutputOptions outputs;          // or-ed with the manifest's [build] settings
   MesaValidator* mesa = nullptr;  // null: glslang only
-  // Programs validated (and their outputs made) at once, on as many threads, which share
-  // `mesa`. 1: one after the other. The result is the same whatever the count
+  // Programs validated (and their outputs made) at once: on as many worker processes (the
+  // first parallel build of a process, build/process_build.h) or threads, which share `mesa`'s
+  // child. 1: one after the other, in this process. The result is the same whatever the count
   // (build/parallel_build.h).
   int jobs = 1;
 };
@@ -54,6 +56,7 @@ struct PackageBuild {
   // The Mesa context of the last program (in the order above) that Mesa compiled: what the
   // validator's renderer() says after a build on one thread.
   std::string mesa_renderer;
+  int jobs = 1;  // BuildOptions::jobs: write_package's threads
   bool ok() const { return !has_errors(diags); }
 };
 
@@ -67,8 +70,14 @@ std::vector<StageText> stage_texts(const ProgramBuild& pb);
 void validate_program(ProgramBuild& pb, bool spirv, MesaValidator* mesa,
                       std::vector<Diagnostic>* diags);
 
+// The glslang half of validate_program alone.
+void glslang_validate_program(ProgramBuild& pb, bool spirv, std::vector<Diagnostic>* diags);
+
 // The Mesa half of validate_program alone (after glslang passed).
 void mesa_validate_program(ProgramBuild& pb, MesaValidator* mesa, std::vector<Diagnostic>* diags);
+
+// What mesa_validate_program does with Mesa's answer (asked with MesaValidator::submit).
+void apply_mesa_outcome(ProgramBuild& pb, MesaOutcome mo, std::vector<Diagnostic>* diags);
 
 // Writes DIR/<target>/<program>.<stage>, .<stage>.map.json, (.spv, .vk.spv, .d), the
 // reflection DIR/<target>/<program>.reflect.json, the header DIR/include/<program>.h and,

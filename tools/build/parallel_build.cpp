@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <optional>
 
 #include "build/program_outputs.h"
 #include "validate/glslang_check.h"
@@ -17,6 +18,39 @@ void run_build_job(BuildJob& j, bool spirv, const OutputOptions& o, MesaValidato
   if (j.generated) {
     validate_program(pb, spirv, mesa, &j.diags);
     if (pb.glslang == Check::Pass && pb.mesa != Check::Fail) finish_program(pb, o, j.defines, spirv, mesa, &j.diags);
+  }
+  pb.milliseconds =
+      j.generate_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void run_build_job_ahead(BuildJob& j, bool spirv, const OutputOptions& o, MesaValidator* mesa,
+                         std::uint64_t ticket) {
+  if (!mesa || !j.generated) return run_build_job(j, spirv, o, mesa);
+  auto start = std::chrono::steady_clock::now();
+  ProgramBuild& pb = j.pb;
+  glslang_validate_program(pb, spirv, &j.diags);
+  // Without --strip, finish_program only adds outputs (reflection, Vulkan SPIR-V) and neither
+  // reads nor sets the Mesa fields (pb.mesa is not yet Pass, so the reflection names no Mesa
+  // context): made ahead on a copy, kept when Mesa does not reject the program.
+  std::optional<ProgramBuild> ahead;
+  std::vector<Diagnostic> ahead_diags;
+  if (!o.strip && pb.glslang == Check::Pass) {
+    ahead = pb;
+    finish_program(*ahead, o, j.defines, spirv, mesa, &ahead_diags);
+  }
+  apply_mesa_outcome(pb, mesa->result(ticket), &j.diags);
+  if (pb.glslang == Check::Pass && pb.mesa != Check::Fail) {
+    if (ahead) {
+      ahead->mesa = pb.mesa;
+      ahead->mesa_note = pb.mesa_note;
+      ahead->nir_instructions = pb.nir_instructions;
+      ahead->mesa_renderer = pb.mesa_renderer;
+      if (ahead->reflection && pb.mesa == Check::Pass) ahead->reflection->mesa = pb.mesa_renderer;
+      pb = std::move(*ahead);
+      j.diags.insert(j.diags.end(), ahead_diags.begin(), ahead_diags.end());
+    } else {
+      finish_program(pb, o, j.defines, spirv, mesa, &j.diags);
+    }
   }
   pb.milliseconds =
       j.generate_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,12 +1,16 @@
 // write_package: every output rendered in memory first, then each file replaced atomically,
 // so a failed build or a full disk never leaves a half-written output. The files are the
-// ones build/program_outputs.h plans (what `shadekit build --list-outputs` prints).
+// ones build/program_outputs.h plans (what `shadekit build --list-outputs` prints). A build
+// with -j N renders the headers and replaces the files on N threads (the same files).
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "build/package_build.h"
 #include "build/program_outputs.h"
@@ -30,6 +34,45 @@ std::string depfile_escape(const std::string& p) {
 
 std::string words_bytes(const std::vector<std::uint32_t>& w) {
   return std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4);
+}
+
+// fn(0) ... fn(count - 1) on up to `threads` threads, the calling one included.
+void for_each_index(int threads, std::size_t count, const std::function<void(std::size_t)>& fn) {
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < count;) fn(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads && static_cast<std::size_t>(t) < count; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+}
+
+// Replaces the files, a folder per thread at a time (a rename takes its folder's lock); all
+// stop at a failure, as the loop on one thread does, and *err is that of the first file that
+// failed, in order.
+bool write_files(const std::vector<std::pair<fs::path, std::string>>& files, int threads, std::string* err) {
+  std::vector<fs::path> dirs;
+  std::vector<std::vector<std::size_t>> groups;  // files per folder, folders as first met
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    fs::path dir = files[i].first.parent_path();
+    auto g = static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), dir) - dirs.begin());
+    if (g == dirs.size()) dirs.push_back(dir), groups.emplace_back();
+    groups[g].push_back(i);
+  }
+  std::vector<std::string> errors(files.size());
+  std::vector<char> failed(files.size(), 0);
+  std::atomic<bool> stop{false};
+  for_each_index(threads, groups.size(), [&](std::size_t g) {
+    for (std::size_t i : groups[g]) {
+      if (stop) return;
+      if (!write_file_atomic(files[i].first, files[i].second, &errors[i])) failed[i] = 1, stop = true;
+    }
+  });
+  auto first = std::find(failed.begin(), failed.end(), 1);
+  if (first == failed.end()) return true;
+  *err = errors[static_cast<std::size_t>(first - failed.begin())];
+  return false;
 }
 
 }  // namespace
@@ -114,7 +157,13 @@ bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile,
       h.targets.push_back({*pb.reflection, pb.stages[0].text, pb.stages[1].text, pb.spirv, pb.vulkan_spirv});
     }
   }
-  for (const auto& [name, h] : headers) add(name, header_output(out_dir, name), cpp_header(h));
+  // The headers are most of the rendering: at once with -j N.
+  std::vector<const std::pair<const std::string, HeaderInput>*> named;
+  for (const auto& nh : headers) named.push_back(&nh);
+  std::vector<std::string> rendered(named.size());
+  for_each_index(b.jobs, named.size(), [&](std::size_t i) { rendered[i] = cpp_header(named[i]->second); });
+  for (std::size_t i = 0; i < named.size(); ++i)
+    add(named[i]->first, header_output(out_dir, named[i]->first), std::move(rendered[i]));
   if (depfile) {
     // One rule per program naming all its outputs: what a build system's single command per
     // program (the CMake package's) depends on. Absolute paths, which Ninja and Make read the
@@ -128,9 +177,12 @@ bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile,
       files.emplace_back(program_depfile_output(out_dir, name), rule + "\n");
     }
   }
-  for (const auto& [path, content] : files)
-    if (!write_file_atomic(path, content, err)) return false;
-  return true;
+  if (b.jobs <= 1) {
+    for (const auto& [path, content] : files)
+      if (!write_file_atomic(path, content, err)) return false;
+    return true;
+  }
+  return write_files(files, b.jobs, err);
 }
 
 }  // namespace sk
