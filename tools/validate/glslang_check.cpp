@@ -37,10 +37,28 @@ struct Built {
 
 using Rules = GlslangRules;
 
+// The last plain build of this thread when it parsed and linked, kept for a reflection of the
+// same stages: finish_program reflects what validation has just parsed, and one parse instead
+// of two halves a rebuild's glslang time (bench watch). Only while it is the thread's last
+// build: glslang's thread pool allocator is then still its program's, which reflection uses.
+struct LastBuild {
+  Target target;
+  std::vector<std::pair<Stage, std::string>> stages;
+  Built built;
+  bool same(const Target& t, const std::vector<StageText>& st) const {
+    if (!(target == t) || stages.size() != st.size()) return false;
+    for (std::size_t i = 0; i < st.size(); ++i)
+      if (stages[i].first != st[i].stage || stages[i].second != *st[i].text) return false;
+    return true;
+  }
+};
+thread_local std::unique_ptr<LastBuild> last_build;
+
 Built build(const Target& t, const std::vector<StageText>& stages, Rules rules,
             std::vector<Diagnostic>* diags) {
   const bool spirv = rules != Rules::Plain;
   ensure_init();
+  last_build.reset();  // no longer this thread's last build
   Built b;
   EShMessages msgs = kMessages;
   if (spirv) msgs = static_cast<EShMessages>(msgs | EShMsgSpvRules);
@@ -103,7 +121,15 @@ GlslangOutcome glslang_validate(const Target& t, const std::vector<StageText>& s
   GlslangOutcome out;
   Built b = build(t, stages, Rules::Plain, &out.diags);
   out.ok = b.parsed && b.linked;
-  if (!out.ok || !want_spirv || t.es || t.version < 330) return out;
+  if (!out.ok) return out;
+  if (!want_spirv || t.es || t.version < 330) {
+    auto keep = std::make_unique<LastBuild>();
+    keep->target = t;
+    for (const auto& st : stages) keep->stages.emplace_back(st.stage, *st.text);
+    keep->built = std::move(b);
+    last_build = std::move(keep);
+    return out;
+  }
   // SPIR-V for OpenGL: a second parse under SPIR-V rules (locations mapped automatically).
   Built s = build(t, stages, Rules::OpenGL, &out.diags);
   if (!s.parsed || !s.linked) {
@@ -137,6 +163,11 @@ namespace sk {
 
 void with_glslang_program(const Target& t, const std::vector<StageText>& stages,
                           const std::function<void(glslang::TProgram*)>& fn) {
+  if (last_build && last_build->same(t, stages)) {
+    std::unique_ptr<LastBuild> kept = std::move(last_build);  // one use: reflection builds on it
+    fn(kept->built.program.get());
+    return;
+  }
   Built b = build(t, stages, Rules::Plain, nullptr);
   fn(b.parsed && b.linked ? b.program.get() : nullptr);
 }
