@@ -36,7 +36,7 @@ add_test(NAME runner/eval_bad_number
 set_tests_properties(runner/watchdog_kills_a_hung_shader runner/eval_csv runner/eval_bad_header
                      runner/eval_bad_number PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")
 # E (docs/function-tests.md): S from the double reference, its floor, E's special values.
-shadekit_gtest(runner_tests SOURCES sensitivity_test.cpp LIBS shadekit_core)
+shadekit_gtest(runner_tests SOURCES sensitivity_test.cpp metamorphic_test.cpp LIBS shadekit_core)
 # E alone passes an exact function whose relative error reaches 1e-3 at grazing angles, and
 # the same for a variant against a glsl oracle in the registry; E catches a 1e-5 defect; E
 # without a double reference is an error that says so; the report is the same on every run.
@@ -50,4 +50,30 @@ add_test(NAME runner/e_needs_a_reference
          COMMAND sh -c "\"$1\" test -I \"$2\" --failures-dir \"$3\" \"$4\" > \"$3/e_noref.txt\"; grep -q 'tolerance E needs a double reference' \"$3/e_noref.txt\" && grep -q 'FAIL' \"$3/e_noref.txt\""
                  sh ${SK} ${CMAKE_CURRENT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/e_needs_reference.toml)
 set_tests_properties(runner/e_alone_passes runner/e_catches_a_defect runner/e_needs_a_reference
+                     PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")
+# Metamorphic properties (docs/function-tests.md): each planted defect of glsl/meta_broken_*.glsl
+# fails (exit status 1) on its property, which the report names with a count of values over
+# the bound (the signed azimuth of meta_broken_chiral.glsl is invariant under rotation about N:
+# only mirror may catch it); the same tests on the planted models without a defect
+# (meta_ok.toml) pass, every property with 0 values over the bound.
+# (One sh argument, split by the shell: the paths have no spaces.)
+set(META "-I ${CMAKE_CURRENT_SOURCE_DIR}/glsl -I ${PROJECT_SOURCE_DIR}/glsl --failures-dir ${CMAKE_CURRENT_BINARY_DIR}/failures")
+foreach(pair "azimuth:rotation_about_n" "chiral:mirror" "frame:mirror_tangent" "falloff:swap" "ward:swap_brdf"
+             "phong:normalization")
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 defect)
+  list(GET pair 1 prop)
+  add_test(NAME runner/meta_${prop}_catches_${defect}
+           COMMAND sh -c "\"$1\" test $2 \"$3\" > \"$4/meta_${defect}.txt\"; test $? -eq 1 && grep -Eq '^    ${prop}: [1-9][0-9]* value\\(s\\) over the bound' \"$4/meta_${defect}.txt\" && grep -q '^    ${prop} worst: x ' \"$4/meta_${defect}.txt\" && tail -n 1 \"$4/meta_${defect}.txt\" | grep -qx '0 passed, 1 failed, 0 skipped' && { test ${defect} != chiral || grep -q '^    rotation_about_n: 0 value(s) over the bound' \"$4/meta_${defect}.txt\"; }"
+                   sh ${SK} "${META}" ${CMAKE_CURRENT_SOURCE_DIR}/meta_${defect}.toml ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(runner/meta_${prop}_catches_${defect} PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")
+endforeach()
+add_test(NAME runner/meta_correct_passes
+         COMMAND sh -c "\"$1\" test $2 \"$3\" > \"$4/meta_ok.txt\" && for p in rotation_about_n mirror mirror_tangent swap swap_brdf normalization; do grep -q \"^    $p: 0 value(s) over the bound\" \"$4/meta_ok.txt\" || exit 1; done && tail -n 1 \"$4/meta_ok.txt\" | grep -qx '5 passed, 0 failed, 0 skipped'"
+                 sh ${SK} "${META}" ${CMAKE_CURRENT_SOURCE_DIR}/meta_ok.toml ${CMAKE_CURRENT_BINARY_DIR})
+# An unknown property is an input error (exit status 2) naming the file, line and column.
+add_test(NAME runner/meta_unknown_property
+         COMMAND sh -c "\"$1\" test $2 \"$3\" 2> \"$4/meta_unknown.txt\"; test $? -eq 2 && grep -q 'meta_unknown_property.toml:11:15: error: unknown property .rotation. (known: .*rotation_about_n' \"$4/meta_unknown.txt\""
+                 sh ${SK} "${META}" ${CMAKE_CURRENT_SOURCE_DIR}/meta_unknown_property.toml ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(runner/meta_correct_passes runner/meta_unknown_property
                      PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")

@@ -44,6 +44,7 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
     std::string format = "text", backend = "osmesa", failures = "test-failures";
     int device = -1;
     double timeout = 60;
+    int max_cases = 0;
     std::vector<std::string> includes;
   };
   auto a = std::make_shared<Args>();
@@ -54,6 +55,8 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
   cmd->add_option("--device", a->device, "EGL device index (-1: Mesa surfaceless)")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "Seconds before a GPU job is killed")->capture_default_str();
   cmd->add_option("--failures-dir", a->failures, "Where failing cases are written (CSV for shadekit eval)")->capture_default_str();
+  cmd->add_option("--max-cases", a->max_cases, "Cap each random sweep at N cases (0: as the file says)")
+      ->check(CLI::Range(0, 1 << 30))->capture_default_str();
   cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
   cmd->callback([a, exit_code] {
     RunOptions o;
@@ -62,6 +65,7 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
     o.timeout_seconds = a->timeout;
     o.include_dirs = module_include_dirs(a->includes);
     o.failures_dir = a->failures;
+    o.max_cases = a->max_cases;
     std::vector<TestOutcome> all;
     std::vector<fs::path> shader_tests;
     auto show = [&](const std::vector<TestOutcome>& rs) {

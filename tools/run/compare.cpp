@@ -133,6 +133,7 @@ void compare(const Comparison& cmp, const std::filesystem::path& failures_dir, c
   const bool wc_domain = n_off >= 0 && l_off >= 0;
   if (wc_domain) reserve_huge(wc_rels, values);
   double rel_sum = 0;
+  std::vector<MetamorphicStats> meta(cmp.metamorphic.size());
   r.has_E = cmp.exact != nullptr;
   r.worst_E = Worst{};
   bool have_worst_e = false;
@@ -191,6 +192,12 @@ void compare(const Comparison& cmp, const std::filesystem::path& failures_dir, c
           ++r.property_failures;
         }
       }
+      for (std::size_t m = 0; cmp.exact && m < cmp.metamorphic.size(); ++m)
+        if (judge_metamorphic(cmp.metamorphic[m], fn, in, c, i, rc, g, cmp.exact->exact[at], cmp.exact->S[at],
+                              &meta[m]) > 1) {
+          ok = false;
+          ++r.property_failures;
+        }
       if (!ok) bad = true;
       // The worst five: failing values first, then by relative error.
       if (worst.size() < 5 || !ok || (!worst.back().fails && rel > worst.back().rel)) {
@@ -219,6 +226,10 @@ void compare(const Comparison& cmp, const std::filesystem::path& failures_dir, c
     r.message = fmt::format("{} of {} cases out of tolerance", failing.size(), r.cases);
     write_replay(cmp, failing, failures_dir, file_stem, &r);
   }
+  // Every metamorphic property says its largest ratio to the bound, passing or not; a
+  // failing one also names its worst case (x and Tx).
+  for (std::size_t m = 0; m < meta.size(); ++m)
+    r.message += (r.message.empty() ? "" : "\n    ") + describe_metamorphic(cmp.metamorphic[m], meta[m], fn, spec.inputs);
 }
 
 }  // namespace sk

@@ -7,6 +7,7 @@
 
 #include "run/function_eval.h"
 #include "run/function_test.h"
+#include "run/metamorphic.h"
 #include "run/reference_eval.h"
 
 namespace sk {
@@ -21,6 +22,8 @@ struct Comparison {
   const std::vector<float>* swapped_gpu = nullptr;
   // The double reference and its S (for E), or null where there is none.
   const RefValues* exact = nullptr;
+  // Metamorphic properties: one second batch each (needs exact, for S at both points).
+  std::vector<MetamorphicBatch> metamorphic;
 };
 
 // Fills *r (statistics, verdict, message, worst cases); failing cases go to a CSV under

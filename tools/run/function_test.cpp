@@ -10,11 +10,21 @@
 #include "run/compare.h"
 #include "run/function_eval.h"
 #include "run/inputs.h"
+#include "run/metamorphic.h"
 #include "run/reference_eval.h"
 
 namespace sk {
 
 namespace {
+
+// A metamorphic property's second batch (run/metamorphic.h): Tx, its jobs and GPU values.
+struct MetaPlan {
+  std::string property;
+  EvalSpec spec;
+  std::size_t job = 0;
+  std::vector<float> gpu;
+  const RefValues* ref = nullptr;
+};
 
 // One test on one target: what to run and what came back.
 struct Plan {
@@ -23,6 +33,7 @@ struct Plan {
   EvalSpec spec, swapped, oracle_spec;
   std::size_t job = 0, swapped_job = 0, oracle_job = 0;
   bool has_swapped = false, has_oracle = false;
+  std::vector<MetaPlan> metas;
   TestOutcome out;
 };
 
@@ -44,26 +55,13 @@ bool oracle_expected(const FunctionTest& t, int rc, int cases, std::vector<doubl
   return true;
 }
 
-// Swaps the L and V parameters of each case (for reciprocity).
-bool swap_lv(const FunctionSig& fn, std::vector<float>* in) {
-  int k = 0, l = -1, v = -1;
-  for (const auto& p : fn.params) {
-    if (p.out) continue;
-    if (p.name == "L" && p.type.components == 3) l = k;
-    if (p.name == "V" && p.type.components == 3) v = k;
-    k += p.type.components;
-  }
-  if (l < 0 || v < 0) return false;
-  for (std::size_t c = 0; c < in->size() / static_cast<std::size_t>(k); ++c)
-    for (int i = 0; i < 3; ++i) std::swap((*in)[c * k + l + i], (*in)[c * k + v + i]);
-  return true;
-}
-
 }  // namespace
 
 std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& path, const RunOptions& o) {
   auto start = std::chrono::steady_clock::now();
   TestFile f = load_test_file(path);
+  if (o.max_cases > 0)  // random sweeps only: a grid keeps its size (inputs.cpp)
+    for (auto& t : f.tests) t.count = std::min(t.count, o.max_cases);
   std::vector<TestOutcome> results;
   std::vector<Diagnostic> diags;
   auto sigs = read_signatures(f.module, o.include_dirs, &diags);
@@ -119,6 +117,26 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
         p->swapped = s;
         p->has_swapped = swap_lv(*fn, &p->swapped.inputs);
         if (p->has_swapped) { p->swapped_job = js.size(); ok = make_eval_jobs(p->swapped, &js, &d); }
+      }
+      // Metamorphic properties: Tx as a further batch of the same draw, like the swap above.
+      std::string meta_error;
+      for (const auto& prop : t.properties) {
+        if (!ok || !is_metamorphic(prop)) continue;
+        MetaPlan m;
+        m.property = prop;
+        m.spec = s;
+        if (!metamorphic_transform(prop, *fn, t.seed, s.inputs, s.cases, &m.spec.inputs, &err)) {
+          meta_error = fmt::format("{}:{}: property {}: {}", f.display, t.line, prop, err);
+          break;
+        }
+        m.job = js.size();
+        ok = make_eval_jobs(m.spec, &js, &d);
+        p->metas.push_back(std::move(m));
+      }
+      if (!meta_error.empty()) {
+        p->out.message = meta_error;
+        owned.push_back(std::move(p));
+        continue;
       }
       if (ok && t.oracle.rfind("glsl:", 0) == 0) {
         const FunctionSig* other = find(t.oracle.substr(5));
@@ -189,22 +207,33 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
       results.push_back(r);
       continue;
     }
+    bool meta_ok = true;
+    for (auto& m : p->metas) meta_ok = meta_ok && collect_eval_results(m.spec, js, m.job, &m.gpu, &err);
+    if (!meta_ok) {
+      r.verdict = TestOutcome::Fail;
+      r.message = err;
+      results.push_back(r);
+      continue;
+    }
     const FunctionSig& fn = p->spec.fn;
     const FunctionTest& t = *p->test;
     // The double reference: the oracle itself, or (glsl:NAME) NAME's, for E.
     const RefValues* exact = nullptr;
     std::string ref_error;
     RefBinding binding;
+    // The reference and S on one set of inputs, from the cache or computed once.
+    auto reference_on = [&](const std::vector<float>& inputs) -> const RefValues* {
+      for (const auto& e : ref_cache)
+        if (e.ref == binding.rf->glsl_name && e.offsets == binding.offsets && *e.inputs == inputs)
+          return e.values.get();
+      ref_cache.push_back({binding.rf->glsl_name, binding.offsets, &inputs, std::make_unique<RefValues>()});
+      eval_reference(binding, fn, inputs, p->spec.cases, true, ref_cache.back().values.get());
+      return ref_cache.back().values.get();
+    };
     if (t.oracle != "expected" && bind_reference(t.oracle == "reference" ? fn.name : t.oracle.substr(5), fn,
                                                  &binding, &ref_error)) {
-      for (const auto& e : ref_cache)
-        if (!exact && e.ref == binding.rf->glsl_name && e.offsets == binding.offsets && *e.inputs == p->spec.inputs)
-          exact = e.values.get();
-      if (!exact) {
-        ref_cache.push_back({binding.rf->glsl_name, binding.offsets, &p->spec.inputs, std::make_unique<RefValues>()});
-        eval_reference(binding, fn, p->spec.inputs, p->spec.cases, true, ref_cache.back().values.get());
-        exact = ref_cache.back().values.get();
-      }
+      exact = reference_on(p->spec.inputs);
+      for (auto& m : p->metas) m.ref = reference_on(m.spec.inputs);  // S(Tx) for the bound
     }
     std::vector<double> want;
     const std::vector<double>* wanted = &want;
@@ -229,8 +258,15 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
       results.push_back(r);
       continue;
     }
+    if (!p->metas.empty() && !exact) {
+      r.message = fmt::format("property {} needs a double reference for S: {}", p->metas.front().property,
+                              t.oracle == "expected" ? "oracle \"expected\" has none" : ref_error);
+      results.push_back(r);
+      continue;
+    }
     Comparison c;
     c.test = &t;
+    for (const auto& m : p->metas) c.metamorphic.push_back({m.property, &m.spec.inputs, &m.gpu, m.ref});
     c.spec = &p->spec;
     c.gpu = &gpu;
     c.want = wanted;

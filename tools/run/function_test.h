@@ -55,6 +55,9 @@ struct RunOptions {
   double timeout_seconds = 60;
   std::vector<std::filesystem::path> include_dirs;
   std::filesystem::path failures_dir = "test-failures";
+  // Caps each random sweep's count (0: as the file says); grids and hard-case sets keep
+  // theirs. For quick runs, and the sanitized tree, whose host code is the same at any count.
+  int max_cases = 0;
 };
 
 std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& file, const RunOptions& o);

@@ -40,32 +40,50 @@ void copy_str(char* dst, std::size_t cap, const std::string& s) {
   dst[n] = '\0';
 }
 
+// The last job's linked program, kept while the next job has the same shader texts: a
+// test's second batches (swapped or transformed inputs of the same function) compile once.
+struct ProgramCache {
+  const GpuJob* job = nullptr;
+  GLuint program = 0;
+  void drop(const gl::Functions& g) {
+    if (program) g.DeleteProgram(program);
+    program = 0;
+    job = nullptr;
+  }
+};
+
 // Draws one job in the current context; writes output and status.
-void draw_job(const gl::Context& ctx, const GpuJob& job, float* out, JobSlot* slot) {
+void draw_job(const gl::Context& ctx, const GpuJob& job, float* out, JobSlot* slot, ProgramCache* cache) {
   const gl::Functions& g = ctx.gl();
   slot->ok = 0;
-  gl::BuildResult b = gl::build_program(
-      g, {{GL_VERTEX_SHADER, job.vertex}, {GL_FRAGMENT_SHADER, job.fragment}}, true);
-  if (!b.ok) {
-    std::string log;
-    for (const auto& l : b.compile_logs) log += l;
-    log += b.link_log;
-    copy_str(slot->error, kErrorBytes, fmt::format("{} failed: {}", b.failure(), log));
-    return;
+  gl::BuildResult b;
+  if (cache->job && cache->job->vertex == job.vertex && cache->job->fragment == job.fragment) {
+    b.ok = true;
+    b.program = cache->program;
+  } else {
+    cache->drop(g);
+    b = gl::build_program(g, {{GL_VERTEX_SHADER, job.vertex}, {GL_FRAGMENT_SHADER, job.fragment}}, true);
+    if (!b.ok) {
+      std::string log;
+      for (const auto& l : b.compile_logs) log += l;
+      log += b.link_log;
+      copy_str(slot->error, kErrorBytes, fmt::format("{} failed: {}", b.failure(), log));
+      return;
+    }
   }
+  cache->job = &job;
+  cache->program = b.program;
   std::vector<std::unique_ptr<gl::Texture2D>> tex;
   for (std::size_t i = 0; i < job.inputs.size(); ++i) {
     tex.push_back(std::make_unique<gl::Texture2D>(g));
     if (!tex.back()->upload_rgba32f(job.width, job.height, job.inputs[i])) {
       copy_str(slot->error, kErrorBytes, "cannot upload an input texture");
-      g.DeleteProgram(b.program);
       return;
     }
   }
   gl::Framebuffer fb(g, job.width, job.height, gl::ColorFormat::RGBA32F);
   if (!fb.ok()) {
     copy_str(slot->error, kErrorBytes, "framebuffer: " + fb.error());
-    g.DeleteProgram(b.program);
     return;
   }
   g.UseProgram(b.program);
@@ -86,7 +104,6 @@ void draw_job(const gl::Context& ctx, const GpuJob& job, float* out, JobSlot* sl
   // Straight into the shared memory the parent reads.
   bool read = fb.read_rgba32f(out);
   g.UseProgram(0);
-  g.DeleteProgram(b.program);
   if (!read) {
     copy_str(slot->error, kErrorBytes, "readback failed");
     return;
@@ -137,11 +154,13 @@ int run_jobs_here(std::vector<GpuJob>& jobs, std::size_t first, const GpuOptions
     return 3;
   }
   copy_str(s.header->renderer, sizeof s.header->renderer, ctx->renderer());
+  ProgramCache cache;
   for (std::size_t i = first; i < jobs.size(); ++i) {
     s.header->started = static_cast<int>(i);
-    draw_job(*ctx, jobs[i], s.floats + s.offsets[i], &s.slots[i]);
+    draw_job(*ctx, jobs[i], s.floats + s.offsets[i], &s.slots[i], &cache);
     s.header->finished = static_cast<int>(i);
   }
+  cache.drop(ctx->gl());
   return 0;
 }
 

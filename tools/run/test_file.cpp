@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <toml++/toml.h>
 
 #include "common/diagnostic.h"
 #include "common/source_file.h"
 #include "common/toml_input.h"
+#include "run/metamorphic.h"
 
 namespace sk {
 namespace fs = std::filesystem;
@@ -132,8 +135,16 @@ class Loader {
         if (!pa) fail(*p, "properties must be an array of strings");
         for (const auto& x : *pa) {
           auto s = x.value<std::string>();
-          if (!s || (*s != "non_negative" && *s != "finite" && *s != "reciprocity" && *s != "reciprocity_brdf" && *s != "bounds"))
-            fail(x, "properties: non_negative, finite, reciprocity, reciprocity_brdf, bounds");
+          if (!s) fail(x, "properties must be an array of strings");
+          bool known = *s == "non_negative" || *s == "finite" || *s == "reciprocity" || *s == "reciprocity_brdf" ||
+                       *s == "bounds" || is_metamorphic(*s);
+          if (!known) {
+            std::string all = "non_negative, finite, reciprocity, reciprocity_brdf, bounds";
+            for (const auto& m : metamorphic_properties()) all += ", " + m;
+            fail(x, fmt::format("unknown property '{}' (known: {})", *s, all));
+          }
+          if (std::find(ft.properties.begin(), ft.properties.end(), *s) != ft.properties.end())
+            fail(x, fmt::format("property '{}' is listed twice", *s));
           ft.properties.push_back(*s);
         }
       }

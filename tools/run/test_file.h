@@ -40,7 +40,8 @@ struct FunctionTest {
   int count = 0;                     // cases; 0: the grid's size
   std::uint64_t seed = 1;
   Tolerance tol;
-  std::vector<std::string> properties;  // non_negative, finite, reciprocity, reciprocity_brdf, bounds
+  std::vector<std::string> properties;  // non_negative, finite, reciprocity, reciprocity_brdf, bounds,
+                                        // and the metamorphic ones (run/metamorphic.h)
   std::optional<std::pair<double, double>> bounds;
   std::string hard_cases;            // named set: "directions"
   std::map<std::string, InputGen> inputs;
