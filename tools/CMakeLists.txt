@@ -27,6 +27,7 @@ foreach(lib shadekit_core shadekit_gl shadekit_reference)
 endforeach()
 
 add_subdirectory(albedo)  # shadekit albedo (docs/albedo.md)
+add_subdirectory(errmap)  # shadekit errmap (docs/errmap.md)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -3,3 +3,5 @@ add_executable(shadekit main.cpp args.cpp diagnostics_out.cpp stage_input.cpp cm
 target_link_libraries(shadekit PRIVATE shadekit_core CLI11::CLI11)
 target_sources(shadekit PRIVATE cmd_albedo.cpp)
 target_link_libraries(shadekit PRIVATE shadekit_albedo)
+target_sources(shadekit PRIVATE cmd_errmap.cpp)
+target_link_libraries(shadekit PRIVATE shadekit_errmap)

@@ -28,6 +28,7 @@ void add_test(CLI::App& app, Common& common, int* exit_code);
 void add_lint(CLI::App& app, Common& common, int* exit_code);
 void add_render(CLI::App& app, Common& common, int* exit_code);
 void add_albedo(CLI::App& app, Common& common, int* exit_code);
+void add_errmap(CLI::App& app, Common& common, int* exit_code);
 
 // -I folders plus the bundled manifest's include_dirs when ./manifest.toml exists.
 std::vector<std::filesystem::path> module_include_dirs(const std::vector<std::string>& includes);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   sk::cli::add_lint(app, common, &exit_code);
   sk::cli::add_render(app, common, &exit_code);
   sk::cli::add_albedo(app, common, &exit_code);
+  sk::cli::add_errmap(app, common, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
