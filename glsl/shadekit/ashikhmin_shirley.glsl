@@ -46,20 +46,22 @@ float sk_ashikhmin_shirley_specular_frame(vec3 N, vec3 L, vec3 V, vec3 t1, vec3 
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
   vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
   float cos_h = min(dot(N, H), 1.0);                  // rounding above 1 cut
-  float h_dot_l = dot(H, L);
+  // H.L = H.V = |L + V|/2 for unit L, V: the same number for both, so the value is
+  // reciprocal in float too (dot(H, L) and dot(H, V) differ by (|L|^2 - |V|^2)/(2|L + V|)).
+  float h_dot_l = 0.5 * length(L + V);
   float eu = max(nu, 0.0);
   float ev = max(nv, 0.0);
   float a = dot(H, t1);
   float b = dot(H, t2);
   float tangential = a * a + b * b;                   // 1 - (N.H)^2 without cancellation
-  float lobe = 1.0;                                   // limit of (N.H)^E at H = N
-  if (tangential > 0.0) {
-    float E = (eu * a * a + ev * b * b) / tangential;
-    lobe = sk_pow_1m(tangential / (1.0 + max(cos_h, 0.0)), E);
-  }
   float norm = sqrt((eu + 1.0) * (ev + 1.0)) / (8.0 * SK_PI);
   float denom = max(h_dot_l * max(cos_l, cos_v), SK_MIN_DENOMINATOR);  // pole at the horizon
-  return norm * lobe * SK_FRESNEL_FN(h_dot_l, F0) / denom;
+  float k = norm * SK_FRESNEL_FN(h_dot_l, F0) / denom;
+  if (!(tangential > 0.0)) return k;                  // limit of (N.H)^E at H = N: 1
+  float E = (eu * a * a + ev * b * b) / tangential;
+  // k (N.H)^E in one exp2: (N.H)^E alone flushes to 0 (E up to 1e4) where the value is still
+  // a normal float; 1 - N.H = tangential / (1 + N.H) without cancellation.
+  return sk_scaled_pow_x_1m(k, cos_h, tangential / (1.0 + max(cos_h, 0.0)), E);
 }
 
 float sk_ashikhmin_shirley_specular(vec3 N, vec3 L, vec3 V, float nu, float nv, float F0) {

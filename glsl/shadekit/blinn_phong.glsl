@@ -19,7 +19,8 @@ float sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) {
   float x = dot(N, H);
   if (!(x > 0.0)) return 0.0;                       // outside the lobe (pow rule: also s = 0)
   vec3 e = H - N;
-  return sk_pow_1m(0.5 * dot(e, e), max(shininess, 0.0));  // 1 - N.H without cancellation
+  // x^s from d = 1 - N.H without cancellation near the peak, from x itself elsewhere
+  return exp2(max(shininess, 0.0) * sk_log2_x_1m(x, 0.5 * dot(e, e)));
 }
 
 // Energy-normalized Blinn-Phong: f_r = k(s) max(0, N.H)^s, returning f_r (N.L) (the

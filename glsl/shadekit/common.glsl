@@ -82,6 +82,21 @@ float sk_log2_1m(float d) {
 // where s up to 10000 amplifies any rounding of x by s). exp2(0 * finite) = 1: x^0 = 1.
 float sk_pow_1m(float d, float s) { return exp2(s * sk_log2_1m(clamp(d, 0.0, 1.0))); }
 
+// log2(x) given x in (0, 1] and d = 1 - x, each as accurate as the caller has it: near the
+// peak (d <= 0.25) from d, elsewhere from x itself, where 1 - d would lose x's digits (at a
+// grazing N.H ~ 6e-17, d rounds to 1 and 1 - d to 0). x below FLT_MIN counts as FLT_MIN.
+float sk_log2_x_1m(float x, float d) {
+  return d > 0.25 ? log2(max(x, 1.17549435e-38)) : sk_log2_1m(max(d, 0.0));
+}
+
+// k x^s for k >= 0, x = 1 - d in (0, 1], s >= 0, as one exp2: a product k * x^s would flush
+// x^s to 0 below FLT_MIN (s in the thousands) where k x^s is still a normal float.
+//   k x^s = exp2(s log2(x) + log2(k))        // 1 log2 (k), 1 exp2
+// k = 0 gives 0 (GLSL leaves log2(0) undefined).
+float sk_scaled_pow_x_1m(float k, float x, float d, float s) {
+  return k > 0.0 ? exp2(s * sk_log2_x_1m(x, d) + log2(k)) : 0.0;
+}
+
 // The lecture's tangent frame t1 = normalize(N x (1,0,0)), t2 = N x t1, made continuous at
 // N = +-x (the reference's tangent_frame, tools/reference/common.h):
 //   w = smoothstep(0.9, 1, |N.x|),  a = (1 - w, w, 0),  t1 = normalize(N x a),  t2 = N x t1.

@@ -39,16 +39,22 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
   vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
-  float h_dot_v = dot(H, V);
+  float h_dot_v = 0.5 * length(L + V);               // = H.V = H.L, symmetric in L and V
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
   float r2 = r * r;
   float c2 = c * c;
   if (!(c2 > 0.0)) return 0.0;                        // N.H underflowed: the limit of R is 0
   vec3 t = cross(N, H);
-  float gauss = exp(-(dot(t, t) / c2) / r2);          // tan^2 = |N x H|^2 / (N.H)^2
-  if (gauss == 0.0) return 0.0;                       // limit 0; (N.H)^4 may be 0 too
-  float R = gauss / (r2 * c2 * c2);
-  return SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v) * R;
+  float e = -(dot(t, t) / c2) / r2;                   // -tan^2/r^2, tan^2 = |N x H|^2 / (N.H)^2
+  float k = SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
+  // e > -87: exp(e) is a normal float and (N.H)^2 >= 1/88, so R = exp(e) / (r^2 (N.H)^4)
+  // neither underflows nor divides by 0.
+  if (e > -87.0) return k * (exp(e) / (r2 * c2 * c2));  // 1 exp, 1 div
+  // Beyond, exp(e) alone flushes to 0 (r ~ 0.01, off the peak) where the value may still be a
+  // normal float: the whole product as one exp2 (3 log2, 1 exp2); 0 once it is below FLT_MIN.
+  if (!(e > -180.0)) return 0.0;  // below FLT_MIN for any finite k (< 2^128), no inf - inf
+  if (!(k > 0.0)) return 0.0;     // F = 0 (F0 = 0 at H = V): log2(0) is undefined in GLSL
+  return exp2(e * 1.44269504 + log2(k) - log2(r2) - 2.0 * log2(c2));
 }
 
 // Cook-Torrance in Walter et al. 2007's form ("Microfacet Models for Refraction through Rough

@@ -10,7 +10,7 @@
 //   sk_oren_nayar              notes form: gamma = (V - N(V.N)).(L - N(L.N)) (unnormalized)
 //   sk_oren_nayar_paper        paper form: gamma = cos(delta phi) (normalized projections)
 //   sk_oren_nayar_qualitative  max(0,N.L) (A + B max(0, cos dphi) sin(alpha) tan(beta))
-//   sk_oren_nayar_fast         notes form without acos/atan/tan/sin calls (see below)
+//   sk_oren_nayar_fast         the same as sk_oren_nayar (no trigonometric calls in either)
 // Hard cases (as the reference, tools/reference/oren_nayar.h):
 // - N.L <= 0 -> 0. r = 0 -> max(0, N.L) exactly (C2 = C3 = 0, C1 = 1).
 // - Angles as atan(|N x X|, N.X): accurate near 0, where acos(1 - e) loses half its digits,
@@ -50,8 +50,19 @@ float sk_oren_nayar_full(float ci, float cr, float si, float sr, float ti, float
   float r2 = roughness * roughness;
   float c1 = 1.0 - 0.5 * r2 / (r2 + 0.33);
   float k = r2 / (r2 + 0.09);
-  float tbp = 2.0 * beta / SK_PI;
-  float c2 = 0.45 * k * (gamma >= 0.0 ? sin_a : sin_a - tbp * tbp * tbp);
+  // gamma < 0: sin(alpha) - (2 beta/pi)^3 cancels as both angles near pi/2 (grazing backward
+  // scattering), where the sum below nearly cancels too; in float (2 beta/pi)^3 alone is off by
+  // ~3 ulp of 1 there. With u = 1 - 2 beta/pi = 2 (pi/2 - beta)/pi, computed from the
+  // complement angle (acos(sin beta): accurate as beta -> pi/2), and
+  // 1 - sin(alpha) = cos(alpha)^2 / (1 + sin(alpha)):
+  //   sin(alpha) - (2 beta/pi)^3 = u (3 - 3u + u^2) - cos(alpha)^2 / (1 + sin(alpha)).
+  float c2 = 0.45 * k * sin_a;
+  if (gamma < 0.0) {
+    float cos_a = min(ci, cr), cos_b = max(ci, cr);         // alpha: the larger angle
+    // pi/2 - beta = acos(sin(beta)) directly (2/pi (pi/2 - beta) would lose it to rounding)
+    float u = 2.0 / SK_PI * sk_acos_poly(min(sin_b, 1.0), cos_b);
+    c2 = 0.45 * k * (u * (3.0 - u * (3.0 - u)) - cos_a * cos_a / (1.0 + sin_a));  // 4 mad, 1 div
+  }
   float ab = 4.0 * alpha * beta / (SK_PI * SK_PI);
   float c3 = 0.125 * k * ab * ab;
   float value = ci * c1 + gamma * c2 * nl_tan_beta + (1.0 - abs(gamma)) * c3 * nl_tan_half;
@@ -63,7 +74,7 @@ float sk_oren_nayar_cos_dphi(vec3 pl, vec3 pv) {
   return clamp(dot(sk_safe_normalize(pv, vec3(0.0)), sk_safe_normalize(pl, vec3(0.0))), -1.0, 1.0);
 }
 
-// The shared geometry, exact form: sines from cross products, angles from atan.
+// The shared geometry: sines from cross products, angles from sk_acos_poly.
 // Returns false when N.L <= 0. Outputs as in sk_oren_nayar_full.
 bool sk_oren_nayar_geometry(vec3 N, vec3 L, vec3 V, out float ci, out float cr, out float si,
                             out float sr, out float ti, out float tr) {
@@ -71,10 +82,13 @@ bool sk_oren_nayar_geometry(vec3 N, vec3 L, vec3 V, out float ci, out float cr, 
   float cv = dot(N, V);
   cr = sk_saturate(cv);
   si = length(cross(N, L));
-  ti = atan(si, ci);
+  // The angles from sk_acos_poly (|error| <= 2e-8 rad), not the driver's atan(si, ci): GLSL
+  // leaves atan's precision to the implementation, and llvmpipe's costs the full model up to
+  // E = 252 at grazing backward scattering (against 5 with the polynomial; docs/models).
+  ti = ci > 0.0 ? sk_acos_poly(min(ci, 1.0), si) : 0.5 * SK_PI;
   // Viewer below the horizon: treated as grazing (theta_r = pi/2, sin = 1).
   sr = cv > 0.0 ? length(cross(N, V)) : 1.0;
-  tr = cv > 0.0 ? atan(sr, cv) : 0.5 * SK_PI;
+  tr = cv > 0.0 ? sk_acos_poly(min(cv, 1.0), sr) : 0.5 * SK_PI;
   return ci > 0.0;
 }
 
@@ -104,19 +118,11 @@ float sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) {
   return ci * a + b * max(0.0, cos_dphi) * sin_a * (sin_b * (ci / max(ci, cr)));
 }
 
-// Notes form without trigonometric calls: sines from cross products, angles from
-// sk_acos_poly. Same hard-case handling as sk_oren_nayar.
+// Notes form without trigonometric calls. Since every form takes its angles from
+// sk_acos_poly (the driver's atan was the less accurate, see sk_oren_nayar_geometry), this is
+// sk_oren_nayar itself, kept under its name for the programs and scenes that select it.
 float sk_oren_nayar_fast(vec3 N, vec3 L, vec3 V, float roughness) {
-  float ci = dot(N, L);
-  if (!(ci > 0.0)) return 0.0;  // light below the horizon
-  float cv = dot(N, V);
-  float cr = sk_saturate(cv);
-  float si = length(cross(N, L));
-  float sr = cv > 0.0 ? length(cross(N, V)) : 1.0;     // viewer below: grazing
-  float ti = sk_acos_poly(min(ci, 1.0), si);
-  float tr = cv > 0.0 ? sk_acos_poly(min(cv, 1.0), sr) : 0.5 * SK_PI;
-  float gamma = clamp(dot(V - N * cv, L - N * ci), -1.0, 1.0);
-  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, roughness);
+  return sk_oren_nayar(N, L, V, roughness);
 }
 
 #endif  // SK_OREN_NAYAR_GLSL

@@ -13,7 +13,8 @@
 
 #include "common.glsl"
 
-float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
+// k max(0, R.V)^s for k > 0 (the lobe of sk_phong scaled, in one exp2: sk_scaled_pow_x_1m).
+float sk_phong_scaled(vec3 N, vec3 L, vec3 V, float shininess, float k) {
   float nl = dot(N, L);
   if (!(nl > 0.0)) return 0.0;  // light below the horizon
   vec3 R = 2.0 * nl * N - L;     // reflect(-L, N)
@@ -21,7 +22,11 @@ float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
   if (!(x > 0.0)) return 0.0;    // outside the lobe (pow rule: also at s = 0)
   vec3 e = R - V;
   float d = 0.5 * dot(e, e);     // 1 - R.V for unit R, V, computed without cancellation
-  return sk_pow_1m(d, max(shininess, 0.0));  // d clamped to [0, 1] there
+  return sk_scaled_pow_x_1m(k, x, d, max(shininess, 0.0));  // from d near the peak, else x
+}
+
+float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
+  return sk_phong_scaled(N, L, V, shininess, 1.0);  // log2(1) folds away
 }
 
 // Energy-normalized Phong (Lafortune and Willems 1994, "Using the modified Phong reflectance
@@ -34,7 +39,8 @@ float sk_phong_normalized(vec3 N, vec3 L, vec3 V, float shininess) {
   float nl = dot(N, L);
   if (!(nl > 0.0)) return 0.0;                     // light below the horizon
   float s = max(shininess, 0.0);
-  return (s + 2.0) / (2.0 * SK_PI) * sk_phong(N, L, V, s) * nl;  // 1 add, 1 div, 2 mul
+  // k x^s as one exp2: the product would flush x^s to 0 where the value is a normal float
+  return sk_phong_scaled(N, L, V, s, (s + 2.0) / (2.0 * SK_PI) * nl);  // 1 add, 1 div, 1 mul
 }
 
 #endif  // SK_PHONG_GLSL

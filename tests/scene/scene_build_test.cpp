@@ -334,16 +334,35 @@ const FormChoice* choice(const SceneBuild& b) {
 
 fs::path budget_dir() { return fs::temp_directory_path() / "sk-scene-budget"; }
 
-TEST(sceneBudget, TightBudgetSelectsExactLooseSelectsFast) {
-  SceneBuild tight = build_scene(scene_file("tight.toml", budget_scene("specular = \"ward\"", 1e-3, "[0.001, 0.05]")), options(budget_dir()));
+TEST(sceneBudget, TightBudgetSelectsExactLooseSelectsTheCheapestThatMeetsIt) {
+  // 1e-2: the full model meets it (max rel 6e-4), the qualitative one (2.46) does not.
+  SceneBuild tight = build_scene(scene_file("tight.toml", budget_scene("diffuse = \"oren_nayar\"", 1e-2)), options(budget_dir()));
   ASSERT_TRUE(tight.ok()) << (tight.diags.empty() ? "" : format_gcc(tight.diags.front()));
   choice(tight);
-  EXPECT_EQ(tight.plan.programs[0].forms, (std::vector<std::string>{"ward=exact"}));
-  SceneBuild loose = build_scene(scene_file("loose.toml", budget_scene("diffuse = \"oren_nayar\"", 1.0)), options(budget_dir()));
-  ASSERT_TRUE(loose.ok());
-  choice(loose);
-  EXPECT_NE(loose.plan.programs[0].forms, (std::vector<std::string>{"oren_nayar=exact"}));
-  EXPECT_NE(loose.plan.programs[0].name, "oren_nayar-none");
+  EXPECT_EQ(tight.plan.programs[0].forms, (std::vector<std::string>{"oren_nayar=exact"}));
+  // A budget every form meets (qualitative: max rel 2.46 against the full model): the pick is
+  // the cheapest by the measured cost, whichever that is on this machine (the forms cost about
+  // the same on llvmpipe, so a fixed answer would test the clock's noise).
+  Scene loose = load_scene(scene_file("loose.toml", budget_scene("diffuse = \"oren_nayar\"", 10.0)));
+  FiguresCache cache;
+  ChoiceOptions co;
+  co.root = kRoot;
+  co.target = *parse_target("450");
+  co.size = 32;
+  co.cache = &cache;
+  co.cost = CostMeasure::Wall;
+  std::vector<FormChoice> fc;
+  std::vector<Diagnostic> diags;
+  ASSERT_TRUE(choose_forms(loose, loose.materials[0], co, &fc, &diags)) << (diags.empty() ? "" : format_gcc(diags.front()));
+  ASSERT_EQ(fc.size(), 1u);
+  ASSERT_EQ(fc[0].candidates.size(), 2u) << fc[0].why;
+  const Candidate& picked = fc[0].candidates[fc[0].pick];
+  EXPECT_TRUE(picked.meets) << fc[0].why;
+  for (const auto& c : fc[0].candidates) {
+    if (c.meets) {
+      EXPECT_LE(picked.fig.ns, c.fig.ns) << fc[0].why;
+    }
+  }
 }
 
 TEST(sceneBudget, ImpossibleBudgetNamesTheSceneLine) {
@@ -429,14 +448,15 @@ TEST(sceneCost, CallgrindCostIsDeterministic) {
   }
   ASSERT_EQ(runs[0][0].candidates.size(), 2u);
   // Measured: two runs agree to 0.05 % at 32x32 (a few dozen instructions of 10^5 per draw);
-  // the formulations differ by several percent, so the pick cannot flip.
+  // the formulations differ by 1.3 % (sk_ward_fast saves the cross product, takes |H - N|^2),
+  // 25 times that, so the pick cannot flip.
   for (std::size_t i = 0; i < 2; ++i) {
     double a = runs[0][0].candidates[i].fig.ir, b = runs[1][0].candidates[i].fig.ir;
     EXPECT_GT(a, 1.0);
     EXPECT_NEAR(a, b, 1e-3 * a) << runs[0][0].candidates[i].function;
   }
   double gap = std::fabs(runs[0][0].candidates[0].fig.ir - runs[0][0].candidates[1].fig.ir);
-  EXPECT_GT(gap, 0.02 * runs[0][0].candidates[0].fig.ir);
+  EXPECT_GT(gap, 0.005 * runs[0][0].candidates[0].fig.ir);
   EXPECT_EQ(runs[0][0].pick, runs[1][0].pick);
 }
 

@@ -9,9 +9,9 @@ namespace sk::ref {
 
 // 1 - (1 - c/2)^5 for a cosine clamped to [0, 1].
 static double diffuse_falloff(double c) {
-  const double m = 1.0 - 0.5 * saturate(c);
-  const double m2 = m * m;
-  return 1.0 - m2 * m2 * m;
+  // 1 - (1 - c/2)^5 as -expm1(5 log1p(-c/2)): the plain form cancels for small c (grazing
+  // light, c ~ 6e-17: 1 - c/2 rounds to 1 in double and the falloff to 0, not to 5c/2).
+  return -std::expm1(5.0 * std::log1p(-0.5 * saturate(c)));
 }
 
 double ashikhmin_shirley_diffuse(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in,
@@ -32,7 +32,8 @@ double ashikhmin_shirley_specular(const dvec3& N_in, const dvec3& L_in, const dv
 
   const dvec3 H = half_vector(L, V);
   const double cos_h = std::min(glm::dot(N, H), 1.0);  // in (0, 1]; rounding above 1 cut
-  const double h_dot_l = glm::dot(H, L);                // = H.V, in (0, 1]
+  // H.L = H.V = |L + V|/2 for unit L, V (dot(H, L) loses it to rounding at L ~ -V).
+  const double h_dot_l = 0.5 * glm::length(L + V);      // in (0, 1]
   const double eu = std::max(nu, 0.0), ev = std::max(nv, 0.0);  // sqrt needs nu, nv >= 0
 
   // (N.H)^E with E = (nu a^2 + nv b^2)/(a^2 + b^2): the 0/0 at H = N has limit 1.

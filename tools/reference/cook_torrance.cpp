@@ -25,7 +25,9 @@ double cook_torrance(const dvec3& N_in, const dvec3& L_in, const dvec3& V_in, do
 
   const dvec3 H = half_vector(L, V);
   const double cos_h = std::min(glm::dot(N, H), 1.0);  // > 0 here; rounding above 1 cut
-  const double h_dot_v = glm::dot(H, V);
+  // H.V = |L + V|/2 for unit L, V: dot(H, V) would lose it to rounding at L ~ -V (the
+  // normalization of L and V is not exact in double either).
+  const double h_dot_v = 0.5 * glm::length(L + V);
 
   // R: Beckmann without 1/pi, tan^2 = (1 - c^2)/c^2.
   const double r = std::max(roughness, kMinRoughness);  // r = 0 is a Dirac delta

@@ -40,7 +40,8 @@ double cook_torrance_walter(const dvec3& N_in, const dvec3& L_in, const dvec3& V
   const double cos_l = glm::dot(N, L), cos_v = glm::dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;
   const dvec3 H = half_vector(L, V);
-  const double cos_h = std::min(glm::dot(N, H), 1.0), h_dot_v = glm::dot(H, V);
+  // H.V = |L + V|/2 for unit L, V (dot(H, V) loses it to rounding at L ~ -V).
+  const double cos_h = std::min(glm::dot(N, H), 1.0), h_dot_v = 0.5 * glm::length(L + V);
   const double r = std::max(roughness, kMinRoughness), r2 = r * r, c2 = cos_h * cos_h;
   if (!(c2 > 0.0)) return 0.0;
   const double tan2 = std::max(0.0, (1.0 - c2) / c2);

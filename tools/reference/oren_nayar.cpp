@@ -12,6 +12,8 @@ namespace {
 struct Geometry {
   double cos_i;            // N.L > 0
   double alpha, beta;      // max / min of theta_i, theta_r (theta_r <= pi/2)
+  double comp_beta;        // pi/2 - beta, computed as an angle of its own (no cancellation)
+  double cos_alpha;        // min(cos_i, cos_r)
   double nl_tan_beta;      // N.L tan(beta), bounded form
   double nl_tan_half_sum;  // N.L tan((alpha + beta) / 2), bounded form
   double gamma_notes;      // (V - N(V.N)) . (L - N(L.N))
@@ -34,6 +36,12 @@ Geometry geometry(const dvec3& N, const dvec3& L, const dvec3& V, double cos_i_r
   const double theta_r = cos_v > 0.0 ? angle_to(N, V) : 0.5 * kPi;
   g.alpha = std::max(theta_i, theta_r);
   g.beta = std::min(theta_i, theta_r);
+  // pi/2 - theta = atan2(N.X, |N x X|): at grazing angles 2 beta/pi rounds to 1 in double
+  // too, and sin(alpha) - (2 beta/pi)^3 below would be all rounding.
+  const double comp_i = std::atan2(cos_i_raw, glm::length(glm::cross(N, L)));
+  const double comp_r = cos_v > 0.0 ? std::atan2(cos_v, glm::length(glm::cross(N, V))) : 0.0;
+  g.comp_beta = std::max(comp_i, comp_r);
+  g.cos_alpha = std::min(g.cos_i, cos_r);
 
   // beta is the smaller angle, so cos(beta) = max(cos_i, cos_r) >= cos_i > 0: the ratio
   // cos_i / cos(beta) is <= 1 and never divides by a vanishing cosine.
@@ -55,9 +63,13 @@ double full_model(const Geometry& g, double gamma, double r) {
   const double r2 = r * r;
   const double c1 = 1.0 - 0.5 * r2 / (r2 + 0.33);
   const double k = 0.45 * r2 / (r2 + 0.09);
-  const double two_beta_pi = 2.0 * g.beta / kPi;
-  const double c2 = gamma >= 0.0 ? k * std::sin(g.alpha)
-                                 : k * (std::sin(g.alpha) - two_beta_pi * two_beta_pi * two_beta_pi);
+  // gamma < 0: sin(alpha) - (2 beta/pi)^3 = (1 - (1 - u)^3) - (1 - sin(alpha))
+  //   = u (3 - 3u + u^2) - cos(alpha)^2 / (1 + sin(alpha)),  u = 2 (pi/2 - beta) / pi,
+  // exact identities that keep the digits as both angles near pi/2.
+  const double u = 2.0 * g.comp_beta / kPi;
+  const double sin_a = std::sin(g.alpha);
+  const double c2 = gamma >= 0.0 ? k * sin_a
+                                 : k * (u * (3.0 - u * (3.0 - u)) - g.cos_alpha * g.cos_alpha / (1.0 + sin_a));
   const double ab = 4.0 * g.alpha * g.beta / (kPi * kPi);
   const double c3 = 0.125 * (r2 / (r2 + 0.09)) * ab * ab;
   const double value = g.cos_i * c1                                  // N.L C1

@@ -48,7 +48,8 @@ std::string FiguresCache::to_json() const {
 const std::vector<FormFamily>& form_families() {
   static const std::vector<FormFamily> t = {
       {"oren_nayar", "SK_OREN_NAYAR_FORM", "sk_oren_nayar",
-       {{"exact", "sk_oren_nayar"}, {"fast", "sk_oren_nayar_fast"}, {"qualitative", "sk_oren_nayar_qualitative"}},
+       // (sk_oren_nayar_fast is sk_oren_nayar itself since both take the polynomial angles)
+       {{"exact", "sk_oren_nayar"}, {"qualitative", "sk_oren_nayar_qualitative"}},
        "roughness", "oren_nayar.glsl", {"oren_nayar"}},
       {"ward", "SK_WARD_FORM", "sk_ward", {{"exact", "sk_ward"}, {"fast", "sk_ward_fast"}}, "roughness", "ward.glsl",
        {"ward"}},
