@@ -55,33 +55,61 @@ float sk_schlick_pow(float cos_theta, float F0) {
 //   would cancel, and at the critical angle g^2 -> 0 it is as exact as its inputs allow;
 // - c = 0 (grazing) with g > 0 gives r_s = r_p = -1 exactly: F = 1, the physical limit;
 // - eta <= 0 is outside the domain (no medium has it): F = 1, as if nothing were transmitted.
-float sk_fresnel_dielectric(float cos_theta, float eta) {
-  if (!(eta > 0.0)) return 1.0;  // outside the domain (also NaN)
-  float c = clamp(cos_theta, -1.0, 1.0);
-  float e = eta;
-  if (c < 0.0) {  // from the far side: the roles of the two media swap
-    e = 1.0 / e;
-    c = -c;
-  }
-  float g2 = (e - 1.0) * (e + 1.0) + c * c;  // 1 mad, 1 mul
+// F for c in [0, 1] given e = eta and m = e - 1 (as accurate as the caller has it: for eta near
+// 1, e - 1 recomputed from a rounded e loses its digits, and F ~ (m/2)^2 with them). With
+// k = e^2 - 1 = m (m + 2) and the exact identities
+//   c - g = -k / (c + g),   e^2 c - g = k (c^2 (e^2 + 1) - 1) / (e^2 c + g)
+// neither numerator cancels as e -> 1 (where g -> c and e^2 c -> g); they are used there
+// (|e - 1| < 0.5), the plain form elsewhere:
+//   r_s = (c - g) / (c + g),  r_p = (e^2 c - g) / (e^2 c + g).
+float sk_fresnel_dielectric_em1(float c, float e, float m) {
+  float k = m * (m + 2.0);                   // e^2 - 1, 1 mad
+  // e < 1 (from the far side): g^2 = e^2 - sin^2 as e^2 - (1 - c)(1 + c), exact at normal
+  // incidence where k + c^2 would lose an e^2 below float's epsilon (F0 ~ 1)
+  float g2 = m < 0.0 ? e * e - (1.0 - c) * (1.0 + c) : k + c * c;
   if (g2 <= 0.0) return 1.0;                 // total internal reflection
   float g = sqrt(g2);
   float e2c = e * e * c;
-  // shadekit-lint: ignore div-by-zero c >= 0 and g > 0 (g2 > 0 above), so c + g > 0
-  float rs = (c - g) / (c + g);              // 1 div
-  // shadekit-lint: ignore div-by-zero e^2 c >= 0 and g > 0, so e^2 c + g > 0
-  float rp = (e2c - g) / (e2c + g);          // 1 div
-  return 0.5 * (rs * rs + rp * rp);
+  float cg = c + g, eg = e2c + g;            // > 0: g > 0 (g2 > 0 above), c, e^2 c >= 0
+  float rs, rp;
+  if (abs(m) < 0.5) {
+    // e near 1, where the slow form's numerators cancel (and nowhere else: for e far from 1,
+    // c^2 (e^2 + 1) - 1 would cancel instead, at normal incidence)
+    // shadekit-lint: ignore div-by-zero c + g > 0 (g > 0)
+    rs = -k / (cg * cg);                                  // 1 div
+    // shadekit-lint: ignore div-by-zero e^2 c + g > 0 (g > 0)
+    rp = k * (c * c * (e * e + 1.0) - 1.0) / (eg * eg);   // 1 div; 0 at Brewster's angle
+  } else {
+    // shadekit-lint: ignore div-by-zero c + g > 0 (g > 0)
+    rs = (c - g) / cg;                                    // 1 div
+    // shadekit-lint: ignore div-by-zero e^2 c + g > 0 (g > 0)
+    rp = (e2c - g) / eg;                                  // 1 div
+  }
+  // <= 1: at c = 0 the identities give |r| = k / g^2, one rounding from 1
+  return min(0.5 * (rs * rs + rp * rp), 1.0);
+}
+
+float sk_fresnel_dielectric(float cos_theta, float eta) {
+  if (!(eta > 0.0)) return 1.0;  // outside the domain (also NaN)
+  float c = clamp(cos_theta, -1.0, 1.0);
+  // From the far side the roles of the two media swap: 1/eta, and 1/eta - 1 = (1 - eta)/eta.
+  if (c < 0.0) return sk_fresnel_dielectric_em1(-c, 1.0 / eta, (1.0 - eta) / eta);
+  return sk_fresnel_dielectric_em1(c, eta, eta - 1.0);  // eta - 1: exact for eta in [0.5, 2]
 }
 
 // The same from a normal-incidence reflectance F0 in [0, 1) instead of eta (for the models'
 // SK_FRESNEL_FN hook, which passes F0): eta = (1 + sqrt(F0)) / (1 - sqrt(F0)), from
-// F0 = ((eta - 1) / (eta + 1))^2. F0 >= 1 (a perfect mirror) gives 1; F0 <= 0 gives eta = 1,
-// F = 0 (no interface) except at exact grazing incidence.
+// F0 = ((eta - 1) / (eta + 1))^2, and eta - 1 = 2 sqrt(F0) / (1 - sqrt(F0)) directly (F0 of
+// 1e-8: eta - 1 = 2e-4, which 1 - eta from a rounded eta would give to 3e-4 relative only).
+// F0 >= 1 (a perfect mirror) gives 1; F0 <= 0 gives eta = 1, F = 0 (no interface) except at
+// exact grazing incidence.
 float sk_fresnel_dielectric_f0(float cos_theta, float F0) {
   float s = sqrt(sk_saturate(F0));
   if (s >= 1.0) return 1.0;
-  return sk_fresnel_dielectric(cos_theta, (1.0 + s) / (1.0 - s));
+  float c = clamp(cos_theta, -1.0, 1.0);
+  // far side: 1/eta = (1 - s)/(1 + s), 1/eta - 1 = -2s/(1 + s)
+  if (c < 0.0) return sk_fresnel_dielectric_em1(-c, (1.0 - s) / (1.0 + s), -2.0 * s / (1.0 + s));
+  return sk_fresnel_dielectric_em1(c, (1.0 + s) / (1.0 - s), 2.0 * s / (1.0 - s));
 }
 
 #ifndef SK_FRESNEL_FN

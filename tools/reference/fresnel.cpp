@@ -32,9 +32,13 @@ double fresnel_dielectric(double cos_theta, double eta) {
     e = 1.0 / e;
     ci = -ci;
   }
-  const double sin2_t = (1.0 - ci * ci) / (e * e);
-  if (sin2_t >= 1.0) return 1.0;  // total internal reflection
-  const double ct = std::sqrt(1.0 - sin2_t);
+  // cos_t = g / e with g^2 = e^2 - sin^2(theta_i): not 1 - sin^2(theta_t), which cancels at
+  // grazing incidence for e ~ 1 (c = 1e-7: 1 - c^2 keeps 2 of its 16 digits there). Written
+  // (e - 1)(e + 1) + c^2 for e >= 1 (a sum of non-negative terms) and e^2 - (1 - c)(1 + c)
+  // for e < 1 (exact at normal incidence, where e^2 may be far below double's epsilon).
+  const double g2 = e >= 1.0 ? (e - 1.0) * (e + 1.0) + ci * ci : e * e - (1.0 - ci) * (1.0 + ci);
+  if (g2 <= 0.0) return 1.0;  // total internal reflection
+  const double ct = std::sqrt(g2) / e;
   const double r_perp = (ci - e * ct) / (ci + e * ct);  // s-polarized
   const double r_parl = (e * ci - ct) / (e * ci + ct);  // p-polarized
   return 0.5 * (r_perp * r_perp + r_parl * r_parl);
