@@ -85,7 +85,7 @@ def section(names, results):
             "included), the GPU's error in units of what the rounding of its float inputs alone forces (E <= 16\n"
             "is the goal; docs/function-tests.md). wc max / p99 rel: relative error over the well-conditioned\n"
             "cases only (N.L, N.V >= 0.05), where relative error is meaningful; n/a where a test has none\n"
-            "(no N, L inputs, or all grazing). max rel: over values above the test's absolute tolerance. NaN /\n"
+            "(no N, L inputs, or all grazing). max rel: over values above the test's absolute tolerance and\n1e-30 (below, float arithmetic has no relative precision left; E judges those). NaN /\n"
             "Inf / negative: counts of GPU values.\n\n" + table(results) + "\n\n")
 
 

@@ -164,7 +164,10 @@ void compare(const Comparison& cmp, const std::filesystem::path& failures_dir, c
           have_worst_e = true;
         }
       }
-      if (std::fabs(w) > t.tol.abs) {  // relative statistics where the value is not ~0
+      // Relative statistics where the value is not ~0: above the absolute tolerance and above
+      // 1e-30, far enough over FLT_MIN (1.2e-38) that float arithmetic keeps relative precision
+      // (below it GLSL may flush intermediates; E judges those values).
+      if (std::fabs(w) > std::max(t.tol.abs, 1e-30)) {
         rels.push_back(rel);
         rel_sum += std::isfinite(rel) ? rel : 0;
         if (wc) wc_rels.push_back(rel);
