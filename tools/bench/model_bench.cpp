@@ -93,7 +93,8 @@ bool load_impl_tests(const fs::path& test_file, const std::string& function, Ben
       have_hard = true;
     } else if (!hard && !have_regular && t.count > 0) {
       impl->regular = t;
-      impl->abs_floor = t.tol.abs;
+      // as the test's own report (run/compare.cpp): above its abs tolerance and 1e-30
+      impl->abs_floor = std::max(t.tol.abs, 1e-30);
       have_regular = true;
     }
   }
