@@ -108,15 +108,32 @@ TEST(foundationParallelBuild, ErrorsSameOrderAtAnyJobCountAndNothingWritten) {
 // nothing and leaves no worker behind.
 TEST(foundationParallelBuild, AWorkerThatDiesFailsTheBuildAndNothingIsWritten) {
   ft::TempDir tmp;
+  // A token in the environment marks this run's processes (workers inherit it), so other tests'
+  // builds running at the same time do not count.
+  const std::string token = "worker-fault-" + std::to_string(::getpid());
   setenv("SHADEKIT_BUILD_WORKER_FAULT", "kill", 1);
+  setenv("SK_TEST_RUN_TOKEN", token.c_str(), 1);
   auto r = run_cli("build --manifest manifest.toml --out " + shell_quote((tmp / "out").string()) + " -j 2",
                    ft::source_dir());
   unsetenv("SHADEKIT_BUILD_WORKER_FAULT");
+  unsetenv("SK_TEST_RUN_TOKEN");
   EXPECT_EQ(r.code, 1) << r.err << r.out;
   EXPECT_NE(r.err.find("manifest.toml: error: a build worker (process "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(") was killed by signal 9 (Killed); not validated: "), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp / "out"));
-  EXPECT_EQ(std::system("pgrep -x shadekit-build >/dev/null"), 256) << "a build worker was left running";
+  const std::string mark = "SK_TEST_RUN_TOKEN=" + token;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string env = ft::read_file(e.path() / "environ");  // NUL-separated; empty if gone
+    for (std::size_t at = 0; at < env.size();) {
+      std::size_t end = env.find('\0', at);
+      if (end == std::string::npos) end = env.size();
+      EXPECT_NE(env.compare(at, end - at, mark), 0) << "process " << name << " of the build was left running";
+      at = end + 1;
+    }
+  }
 }
 
 TEST(foundationParallelBuild, JobCountMustBePositive) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <cctype>
 #include <exception>
 #include <set>
@@ -154,7 +155,9 @@ struct __attribute__((visibility("hidden"))) Package::Impl {
   }
 
   void load_sources(const Sources& s);
-  ProgramResult build(const std::string& program, const std::string& target, const BuildOptions& o);
+  // shared: a cache already filled (build_all's, one for all its jobs), or null for one of its own.
+  ProgramResult build(const std::string& program, const std::string& target, const BuildOptions& o,
+                      sk::SourceCache* shared = nullptr);
 };
 
 void Package::Impl::load_sources(const Sources& s) {
@@ -203,7 +206,8 @@ void Package::Impl::load_sources(const Sources& s) {
   }
 }
 
-ProgramResult Package::Impl::build(const std::string& program, const std::string& target, const BuildOptions& o) {
+ProgramResult Package::Impl::build(const std::string& program, const std::string& target, const BuildOptions& o,
+                                   sk::SourceCache* shared) {
   ProgramResult r;
   r.program = program;
   r.target = target;
@@ -221,8 +225,9 @@ ProgramResult Package::Impl::build(const std::string& program, const std::string
   const bool spirv = o.spirv || manifest.spirv;
   const sk::OutputOptions out = outputs(o);
 
-  sk::SourceCache cache;
-  fill(&cache);
+  sk::SourceCache own;
+  if (!shared) fill(&own);
+  sk::SourceCache& cache = shared ? *shared : own;
   sk::ProgramBuild pb;
   pb.program = program;
   pb.target = *t;
@@ -300,16 +305,26 @@ std::vector<std::string> Package::targets(const std::string& program) const {
   return out;
 }
 
-ProgramResult Package::build(const std::string& program, const std::string& target, const BuildOptions& options) {
+namespace {
+
+// A build's errors as its result: an input error at its file and line, anything else as text.
+ProgramResult guarded(const std::string& program, const std::string& target, const std::string& prefix,
+                      const std::function<ProgramResult()>& build) {
   try {
-    return impl_->build(program, target, options);
+    return build();
   } catch (const sk::InputError& e) {
-    ProgramResult r{program, target, false, {}, {}, {sk::api::to_public(e.diag, impl_->prefix())}, {}};
+    ProgramResult r{program, target, false, {}, {}, {sk::api::to_public(e.diag, prefix)}, {}};
     return r;
   } catch (const std::exception& e) {
     ProgramResult r{program, target, false, {}, {}, {{"", 0, 0, Severity::Error, e.what(), "api"}}, {}};
     return r;
   }
+}
+
+}  // namespace
+
+ProgramResult Package::build(const std::string& program, const std::string& target, const BuildOptions& options) {
+  return guarded(program, target, impl_->prefix(), [&] { return impl_->build(program, target, options); });
 }
 
 std::vector<ProgramResult> Package::build_all(const std::vector<std::pair<std::string, std::string>>& jobs,
@@ -318,9 +333,16 @@ std::vector<ProgramResult> Package::build_all(const std::vector<std::pair<std::s
   // Mesa validation goes through one child process: one build at a time then.
   int n = options.mesa ? 1 : threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n = std::min<int>(n, static_cast<int>(jobs.size()));
+  // One cache for every job: each include is read (and checked) once per call, not once per
+  // program and target (25 times for common.glsl in the bundled package).
+  sk::SourceCache cache;
+  impl_->fill(&cache);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t i; (i = next++) < jobs.size();) results[i] = build(jobs[i].first, jobs[i].second, options);
+    for (std::size_t i; (i = next++) < jobs.size();) {
+      const auto& [program, target] = jobs[i];
+      results[i] = guarded(program, target, impl_->prefix(), [&] { return impl_->build(program, target, options, &cache); });
+    }
   };
   std::vector<std::thread> pool;
   for (int i = 1; i < n; ++i) pool.emplace_back(work);

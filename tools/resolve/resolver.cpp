@@ -10,6 +10,7 @@ namespace sk {
 namespace fs = std::filesystem;
 
 const SourceFile* SourceCache::get(const fs::path& absolute, Diagnostic* err) {
+  std::lock_guard<std::mutex> lock(mu_);
   auto it = files_.find(absolute);
   if (it == files_.end()) {
     Diagnostic d;
@@ -22,11 +23,13 @@ const SourceFile* SourceCache::get(const fs::path& absolute, Diagnostic* err) {
 }
 
 void SourceCache::add(SourceFile file) {
+  std::lock_guard<std::mutex> lock(mu_);
   fs::path p = file.path;
   files_[p] = {std::make_unique<SourceFile>(std::move(file)), Diagnostic{}};
 }
 
 bool SourceCache::contains(const fs::path& absolute) const {
+  std::lock_guard<std::mutex> lock(mu_);
   auto it = files_.find(absolute);
   return it != files_.end() && it->second.first;
 }

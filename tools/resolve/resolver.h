@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +14,8 @@
 
 namespace sk {
 
-// Files read once per process and shared by every target and stage.
+// Files read once per process and shared by every target and stage. Thread-safe: the run-time
+// API's build_all shares one between its threads (a returned file stays valid and unchanged).
 class SourceCache {
  public:
   // Returns the file or null with *err set. Failures are cached too.
@@ -25,6 +27,7 @@ class SourceCache {
   bool contains(const std::filesystem::path& absolute) const;
 
  private:
+  mutable std::mutex mu_;
   std::map<std::filesystem::path, std::pair<std::unique_ptr<SourceFile>, Diagnostic>> files_;
 };
 
