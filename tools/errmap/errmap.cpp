@@ -7,57 +7,10 @@
 namespace sk::errmap {
 
 bool check_signature(Request* req, std::string* error) {
-  const FunctionSig& fn = req->fn;
-  bool has_n = false, has_l = false;
-  req->param_names.clear();
-  if (!fn.supported || fn.void_result || fn.result.base != 'f' || fn.result.components != 1) {
-    *error = fmt::format("{}: errmap needs a function that returns a float", fn.name);
-    return false;
-  }
-  for (const auto& p : fn.params) {
-    const bool vec3 = p.type.base == 'f' && p.type.components == 3;
-    if (p.out) {
-      *error = fmt::format("{}: parameter {} is an out parameter; errmap needs in parameters only", fn.name, p.name);
-      return false;
-    }
-    if (p.name == "N" || p.name == "L" || p.name == "V") {
-      if (!vec3) {
-        *error = fmt::format("{}: parameter {} is a {}, expected vec3", fn.name, p.name, p.type.glsl());
-        return false;
-      }
-      has_n |= p.name == "N";
-      has_l |= p.name == "L";
-      continue;
-    }
-    if (p.type.base != 'f' || p.type.components != 1) {
-      *error = fmt::format("{}: parameter {} is a {}; errmap sets N, L, V itself and takes only "
-                           "float parameters from --param", fn.name, p.name, p.type.glsl());
-      return false;
-    }
-    req->param_names.push_back(p.name);
-  }
-  if (!has_n || !has_l) {
-    *error = fmt::format("{}: errmap needs vec3 parameters named N and L (and V for a view-dependent function)",
-                         fn.name);
-    return false;
-  }
-  return true;
+  return check_nlv_signature(req->fn, "errmap", &req->param_names, error);
 }
 
-std::vector<std::vector<double>> combinations(const Request& req) {
-  std::vector<std::vector<double>> out{{}};
-  for (const auto& values : req.param_values) {
-    std::vector<std::vector<double>> next;
-    for (const auto& prefix : out)
-      for (double v : values) {
-        auto c = prefix;
-        c.push_back(v);
-        next.push_back(std::move(c));
-      }
-    out = std::move(next);
-  }
-  return out;
-}
+std::vector<std::vector<double>> combinations(const Request& req) { return value_combinations(req.param_values); }
 
 bool prepare(const Request& req, Prepared* p, std::string* error) {
   if (!bind_reference(req.reference, req.fn, &p->binding, error)) return false;

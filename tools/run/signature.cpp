@@ -108,4 +108,57 @@ std::vector<FunctionSig> read_signatures(const std::string& module,
   return c.found;
 }
 
+bool check_nlv_signature(const FunctionSig& fn, const std::string& command, std::vector<std::string>* params,
+                         std::string* error) {
+  bool has_n = false, has_l = false;
+  params->clear();
+  if (!fn.supported || fn.void_result || fn.result.base != 'f' || fn.result.components != 1) {
+    *error = fmt::format("{}: {} needs a function that returns a float", fn.name, command);
+    return false;
+  }
+  for (const auto& p : fn.params) {
+    const bool vec3 = p.type.base == 'f' && p.type.components == 3;
+    if (p.out) {
+      *error = fmt::format("{}: parameter {} is an out parameter; {} needs in parameters only", fn.name, p.name, command);
+      return false;
+    }
+    if (p.name == "N" || p.name == "L" || p.name == "V") {
+      if (!vec3) {
+        *error = fmt::format("{}: parameter {} is a {}, expected vec3", fn.name, p.name, p.type.glsl());
+        return false;
+      }
+      has_n |= p.name == "N";
+      has_l |= p.name == "L";
+      continue;
+    }
+    if (p.type.base != 'f' || p.type.components != 1) {
+      *error = fmt::format("{}: parameter {} is a {}; {} sets N, L, V itself and takes only "
+                           "float parameters from --param", fn.name, p.name, p.type.glsl(), command);
+      return false;
+    }
+    params->push_back(p.name);
+  }
+  if (!has_n || !has_l) {
+    *error = fmt::format("{}: {} needs vec3 parameters named N and L (and V for a view-dependent function)",
+                         fn.name, command);
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::vector<double>> value_combinations(const std::vector<std::vector<double>>& lists) {
+  std::vector<std::vector<double>> out{{}};
+  for (const auto& values : lists) {
+    std::vector<std::vector<double>> next;
+    for (const auto& prefix : out)
+      for (double v : values) {
+        auto c = prefix;
+        c.push_back(v);
+        next.push_back(std::move(c));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
 }  // namespace sk

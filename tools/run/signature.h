@@ -36,4 +36,13 @@ std::vector<FunctionSig> read_signatures(const std::string& module,
                                          const std::vector<std::filesystem::path>& include_dirs,
                                          std::vector<Diagnostic>* diags);
 
+// For commands that set N, L (and V) themselves (albedo, errmap): fn returns a float and takes
+// vec3 N and L, optionally V, and otherwise float in-parameters, whose names go to *params in
+// signature order. False with *error (one line, naming `command`) otherwise.
+bool check_nlv_signature(const FunctionSig& fn, const std::string& command, std::vector<std::string>* params,
+                         std::string* error);
+
+// Every combination of one value from each list, the last list varying fastest.
+std::vector<std::vector<double>> value_combinations(const std::vector<std::vector<double>>& lists);
+
 }  // namespace sk
