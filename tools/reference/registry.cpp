@@ -98,6 +98,13 @@ std::vector<RefFunction> build() {
   fs.push_back({"sk_ward_normalized", {kN, kL, kV, {"roughness", 1}}, 1, [](const double* a, double* r) {
                   r[0] = ward_normalized(vec_at(a), vec_at(a + 3), vec_at(a + 6), a[9]);
                 }});
+  // CT and Walter: D F G / ((N.L)(N.V)) with G = 1 where H.V << N.V; Ashikhmin-Shirley: 1/((H.L)
+  // max(N.L, N.V)); the Wards: 1/sqrt((N.L)(N.V)) times a lobe of H that H's freedom there can
+  // put at its peak. (Blinn-Phong and Phong are bounded by N.L, Lambert-type terms have no H.)
+  for (RefFunction& f : fs)
+    for (const char* name : {"sk_cook_torrance", "sk_cook_torrance_walter", "sk_ashikhmin_shirley_specular",
+                             "sk_ward", "sk_ward_anisotropic", "sk_ward_normalized"})
+      if (f.glsl_name == name) f.backscatter_horizon_pole = true;
   return fs;
 }
 

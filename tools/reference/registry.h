@@ -20,6 +20,10 @@ struct RefFunction {
   // args: the parameters flattened in order (a vec3 takes 3 doubles);
   // result: result_components doubles.
   std::function<void(const double* args, double* result)> eval;
+  // The value has no limit at L = -V on the horizon (N.L = N.V = 0): H = normalize(L + V) is
+  // undefined there and a 1/(N.L), 1/(N.V) or 1/(H.L) factor is not cancelled, so points next
+  // to it take any value from 0 up. Parameters N, L, V.
+  bool backscatter_horizon_pole = false;
 };
 
 // nullptr when no reference has that name.

@@ -37,12 +37,80 @@ std::uint64_t splitmix64(std::uint64_t x) {
 // A value a gate of the models gives (0 below the horizon), or none at all.
 bool gated(double v) { return v == 0 || !std::isfinite(v); }
 
+// Iterations of the bisection toward a gate: the segment's own length (an ulp of the
+// inputs) halved 64 times, down to double's resolution of the cosines on it.
+constexpr int kBisections = 64;
+
+// along = the far end of a segment from base whose gate status differs from base's (gated_base).
+// Walks toward the crossing; every value met widens *sum (the change from exact) component-wise.
+// *f is scratch. along is left at the far end's last point.
+void bisect_to_gate(const ref::RefFunction& rf, const std::vector<double>& base, std::vector<double>& along,
+                    bool gated_base, const double* exact, std::vector<double>* sum, std::vector<double>* f) {
+  const std::vector<double> far = along;
+  double lo = 0, hi = 1;  // status(lo) = gated_base, status(hi) = !gated_base
+  for (int it = 0; it < kBisections; ++it) {
+    const double t = 0.5 * (lo + hi);
+    if (!(t > lo && t < hi)) break;
+    for (std::size_t k = 0; k < base.size(); ++k) along[k] = base[k] + t * (far[k] - base[k]);
+    rf.eval(along.data(), f->data());
+    bool g = false;
+    for (std::size_t r = 0; r < f->size(); ++r) {
+      (*sum)[r] = std::max((*sum)[r], change((*f)[r], exact[r]));
+      g = g || gated((*f)[r]);
+    }
+    (g == gated_base ? lo : hi) = t;
+  }
+}
+
+// The spacing of floats at x (the larger side).
+double float_spacing(double x) {
+  const float xf = static_cast<float>(x);
+  return std::max(static_cast<double>(std::nextafter(xf, INFINITY)) - xf,
+                  xf - static_cast<double>(std::nextafter(xf, -INFINITY)));
+}
+
+// Whether the rounding box of the inputs (each component one float step either way) comes
+// within a float step of L = -V with N.L and N.V both as small as the steps can make them: the
+// steps of a unit vector's largest components resolve its direction (a tiny component's own
+// step is finer than anything its vector can resolve). There H = (L + V)/|L + V| can point
+// anywhere and N.L, N.V can both be positive with |L + V| down to the float sum's size (1e-16
+// and less): a model with the backscatter-horizon pole takes every value from 0 to beyond
+// float's range on the box. N, L, V at offsets n, l, v of args.
+bool box_reaches_backscatter_horizon(const std::vector<double>& args, std::size_t n, std::size_t l, std::size_t v) {
+  double nl = 0, nv = 0, reach_l = 0, reach_v = 0, big_l = 0, big_v = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    big_l = std::max(big_l, std::fabs(args[l + i]));
+    big_v = std::max(big_v, std::fabs(args[v + i]));
+  }
+  const double dir = float_spacing(big_l) + float_spacing(big_v);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double N = args[n + i], L = args[l + i], V = args[v + i];
+    if (std::fabs(L + V) > dir) return false;
+    nl += N * L, nv += N * V;
+    reach_l += std::fabs(N) * float_spacing(L) + std::fabs(L) * float_spacing(N);
+    reach_v += std::fabs(N) * float_spacing(V) + std::fabs(V) * float_spacing(N);
+  }
+  return std::fabs(nl) <= reach_l && std::fabs(nv) <= reach_v;
+}
+
+// Offset of parameter name in the flattened arguments, or -1.
+int param_offset(const ref::RefFunction& rf, const char* name) {
+  int a = 0;
+  for (const auto& p : rf.params) {
+    if (p.name == name && p.components == 3) return a;
+    a += p.components;
+  }
+  return -1;
+}
+
 // Cases [lo, hi) into out (already sized).
 void eval_range(const RefBinding& b, const float* inputs, int comps, int rc, bool sensitivity,
                 int lo, int hi, RefValues* out) {
   const ref::RefFunction& rf = *b.rf;
   const std::size_t n = static_cast<std::size_t>(b.args), m = static_cast<std::size_t>(rc);
   std::vector<double> args(n), base(n), f(m), sum(m), d(m);
+  const int on = param_offset(rf, "N"), ol = param_offset(rf, "L"), ov = param_offset(rf, "V");
+  const bool pole = rf.backscatter_horizon_pole && on >= 0 && ol >= 0 && ov >= 0;
   for (int c = lo; c < hi; ++c) {
     const float* in = inputs + static_cast<std::size_t>(c) * comps;
     std::size_t a = 0;
@@ -52,8 +120,16 @@ void eval_range(const RefBinding& b, const float* inputs, int comps, int rc, boo
     double* exact = &out->exact[static_cast<std::size_t>(c) * m];
     rf.eval(args.data(), exact);
     if (!sensitivity) continue;
+    // No limit within the box: rounding alone can give any value (S infinite, as for a pole
+    // one step away).
+    if (pole && box_reaches_backscatter_horizon(base, static_cast<std::size_t>(on), static_cast<std::size_t>(ol),
+                                                static_cast<std::size_t>(ov))) {
+      std::fill_n(&out->S[static_cast<std::size_t>(c) * m], m, INFINITY);
+      continue;
+    }
     std::fill(sum.begin(), sum.end(), 0.0);
-    bool gate = std::any_of(exact, exact + m, gated);
+    const bool gated_here = std::any_of(exact, exact + m, gated);
+    bool gate = gated_here;
     for (std::size_t k = 0; k < n; ++k) {
       const float xf = static_cast<float>(base[k]);
       if (!std::isfinite(xf)) continue;
@@ -62,7 +138,10 @@ void eval_range(const RefBinding& b, const float* inputs, int comps, int rc, boo
         args[k] = std::nextafter(xf, toward);
         rf.eval(args.data(), f.data());
         for (std::size_t r = 0; r < m; ++r) d[r] = std::max(d[r], change(f[r], exact[r]));
-        gate = gate || std::any_of(f.begin(), f.end(), gated);
+        const bool g = std::any_of(f.begin(), f.end(), gated);
+        // Across a gate (see bisect_to_gate); the other inputs stay as they are.
+        if (g != gated_here) bisect_to_gate(rf, base, args, gated_here, exact, &d, &f);
+        gate = gate || g;
       }
       args[k] = base[k];
       for (std::size_t r = 0; r < m; ++r) sum[r] += d[r];
@@ -77,6 +156,12 @@ void eval_range(const RefBinding& b, const float* inputs, int comps, int rc, boo
       }
       rf.eval(args.data(), f.data());
       for (std::size_t r = 0; r < m; ++r) sum[r] = std::max(sum[r], change(f[r], exact[r]));
+      // The pattern's corner is across the gate: the segment to it lies in the rounding box,
+      // and so do the points next to the gate on it. Where the gate is a pole's edge (1/(N.L)
+      // (N.V) at both horizons, 1/sqrt((N.L)(N.V))), only those show how far the value goes:
+      // bisect to the gate, keeping the largest change on the way.
+      if (std::any_of(f.begin(), f.end(), gated) != gated_here)
+        bisect_to_gate(rf, base, args, gated_here, exact, &sum, &f);
     }
     double* s = &out->S[static_cast<std::size_t>(c) * m];
     for (std::size_t r = 0; r < m; ++r) s[r] = std::max(sum[r], ulp_floor(exact[r]));
