@@ -101,6 +101,16 @@ TEST(bench_timing, finite_positive_numbers_for_a_tiny_size) {
     EXPECT_TRUE(std::isfinite(r.net_ns.median));
     EXPECT_GT(r.err.rel_cases, 0);
     EXPECT_TRUE(std::isfinite(r.err.max_rel));
+    // E over the regular and the hard-case sets against the double reference (both functions
+    // are at E <= 16 in their function tests), relative error where it is meaningful.
+    ASSERT_TRUE(r.err.has_E && r.hard.has_E);
+    EXPECT_LE(r.err.max_E, 16) << r.impl->label;
+    EXPECT_LE(r.hard.max_E, 16) << r.impl->label;
+    EXPECT_LE(r.err.p99_E, r.err.max_E);
+    EXPECT_GT(r.err.wc_cases, 0);
+    EXPECT_LT(r.err.wc_cases, r.err.rel_cases);  // the regular domain has grazing cases too
+    EXPECT_LT(r.err.wc_max_rel, 1e-4) << r.impl->label;
+    EXPECT_LE(r.err.wc_max_rel, r.err.max_rel);
   }
 }
 

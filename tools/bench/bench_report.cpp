@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,12 @@ namespace {
 
 std::string g3(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : (std::isnan(v) ? "nan" : "inf"); }
 std::string ns(double v) { return fmt::format("{:.3f}", v); }
+// Largest E over the regular and the hard-case cases; "n/a" without S.
+std::string max_e(const ImplResult& x) {
+  if (!x.err.has_E) return "n/a";
+  return g3(std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0));
+}
+std::string wc(const ErrorStats& e, bool p99) { return e.wc_cases ? g3(p99 ? e.wc_p99_rel : e.wc_max_rel) : "n/a"; }
 
 std::string method(const BenchReport& r) {
   return fmt::format(
@@ -23,8 +30,12 @@ std::string method(const BenchReport& r) {
       "t_empty) / (K * pixels), median and [min, max] over {2} timed frames after {3} warm-up frames; clock: "
       "{4}. ratio = frame ns/px (K evaluations + fetch + write) over sk_lambert's in the same run and target "
       "(Lambert's net cost is within the noise of the empty shader, so a net ratio would divide by ~0). Errors: one unperturbed draw of the "
-      "same pixels against the double reference on the float inputs (relative statistics over |ref| > the "
-      "test's abs tolerance); hard = the test's hard-case set (NaN / Inf / negative GPU values).",
+      "same pixels, and one of the test's hard-case set, against the double reference of the formula each "
+      "implementation claims, on the float inputs the GPU saw. max E: over every case of both (the GPU's error "
+      "in units of what the rounding of its float inputs alone forces, docs/function-tests.md; E <= 16 is the "
+      "package's goal). wc max / p99 rel: relative error over the well-conditioned cases (N.L, N.V >= 0.05), "
+      "where relative error is meaningful (n/a: no N and L inputs). hard: NaN / Inf / negative GPU values of "
+      "the hard-case set.",
       r.size, r.evals, r.frames, r.warmup, r.models->clock);
 }
 
@@ -45,13 +56,14 @@ std::string report_markdown(const BenchReport& r, bool readme) {
   s += method(r) + "\n\n";
   s += "## Models and variants\n\n";
   s += "| implementation | target | ns/eval (median) | [min, max] | ratio to Lambert | frame ns/px | empty ns/px | "
-       "max rel | p99 rel | oracle | hard NaN / Inf / neg | Ir/eval |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "max E | p99 E | wc max rel | wc p99 rel | oracle | hard NaN / Inf / neg | Ir/eval |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const ImplResult& x) {
-    if (!x.ok) return fmt::format("| {} | {} | failed: {} |||||||||| \n", x.impl->label, x.target.name(), x.error);
-    return fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} | {} | {} | {} | {} / {} / {} of {} | {} |\n", x.impl->label,
-                       x.target.name(), ns(x.net_ns.median), ns(x.net_ns.min), ns(x.net_ns.max), fmt::format("{:.2f}", x.ratio),
-                       ns(x.gross_ns.median), ns(x.empty_ns.median), g3(x.err.max_rel), g3(x.err.p99_rel), x.impl->oracle,
+    if (!x.ok) return fmt::format("| {} | {} | failed: {} |||||||||||| \n", x.impl->label, x.target.name(), x.error);
+    return fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} | {} | {} | {} | {} | {} | {} / {} / {} of {} | {} |\n",
+                       x.impl->label, x.target.name(), ns(x.net_ns.median), ns(x.net_ns.min), ns(x.net_ns.max),
+                       fmt::format("{:.2f}", x.ratio), ns(x.gross_ns.median), ns(x.empty_ns.median), max_e(x),
+                       x.err.has_E ? g3(x.err.p99_E) : "n/a", wc(x.err, false), wc(x.err, true), x.impl->oracle,
                        x.hard.nan, x.hard.inf, x.hard.neg, x.hard.cases, x.ir_per_eval >= 0 ? fmt::format("{:.1f}", x.ir_per_eval) : "-");
   };
   for (const auto& x : m.rows)
@@ -60,19 +72,20 @@ std::string report_markdown(const BenchReport& r, bool readme) {
   for (const auto& x : m.rows) peers |= x.impl->family != "shadekit";
   if (peers) {
     s += "\n## Peers (same harness and inputs)\n\n";
-    s += "| implementation | target | ns/eval | [min, max] | ratio to Lambert | max rel (own formula) | p99 rel (own) | "
-         "ours | max rel vs ours | p99 rel vs ours | hard NaN / Inf / neg | Ir/eval |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    s += "| implementation | target | ns/eval | [min, max] | ratio to Lambert | max E (own formula) | wc max rel (own) | "
+         "wc p99 rel (own) | ours | wc max rel vs ours | wc p99 rel vs ours | hard NaN / Inf / neg | Ir/eval |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& x : m.rows) {
       if (x.impl->family == "shadekit") continue;
       if (!x.ok) {
-        s += fmt::format("| {} | {} | failed: {} |||||||||| \n", x.impl->label, x.target.name(), x.error);
+        s += fmt::format("| {} | {} | failed: {} ||||||||||| \n", x.impl->label, x.target.name(), x.error);
         continue;
       }
       bool ours = !x.impl->ours_name.empty();
-      s += fmt::format("| {} | {} | {} | [{}, {}] | {:.2f} | {} | {} | {} | {} | {} | {} / {} / {} of {} | {} |\n", x.impl->label,
-                       x.target.name(), ns(x.net_ns.median), ns(x.net_ns.min), ns(x.net_ns.max), x.ratio, g3(x.err.max_rel),
-                       g3(x.err.p99_rel), ours ? x.impl->ours_name : "-", ours ? g3(x.err_ours.max_rel) : "-",
-                       ours ? g3(x.err_ours.p99_rel) : "-", x.hard.nan, x.hard.inf, x.hard.neg, x.hard.cases,
+      s += fmt::format("| {} | {} | {} | [{}, {}] | {:.2f} | {} | {} | {} | {} | {} | {} | {} / {} / {} of {} | {} |\n",
+                       x.impl->label, x.target.name(), ns(x.net_ns.median), ns(x.net_ns.min), ns(x.net_ns.max), x.ratio,
+                       max_e(x), wc(x.err, false), wc(x.err, true), ours ? x.impl->ours_name : "-",
+                       ours ? wc(x.err_ours, false) : "-", ours ? wc(x.err_ours, true) : "-", x.hard.nan, x.hard.inf, x.hard.neg, x.hard.cases,
                        x.ir_per_eval >= 0 ? fmt::format("{:.1f}", x.ir_per_eval) : "-");
     }
     s += "\nWhere the peers' formulas differ from ours:\n\n";
@@ -120,9 +133,13 @@ std::string report_json(const BenchReport& r) {
   j["method"] = method(r);
   j["peers"] = r.peer_status;
   auto spread = [](const Spread& s) { return json{{"median", s.median}, {"min", s.min}, {"max", s.max}, {"q1", s.q1}, {"q3", s.q3}}; };
-  auto err = [](const ErrorStats& e) {
-    return json{{"cases", e.cases}, {"rel_cases", e.rel_cases}, {"max_rel", std::isfinite(e.max_rel) ? json(e.max_rel) : json("inf")},
-                {"p99_rel", std::isfinite(e.p99_rel) ? json(e.p99_rel) : json("inf")}, {"nan", e.nan}, {"inf", e.inf}, {"neg", e.neg}};
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(std::isnan(v) ? "nan" : "inf"); };
+  auto err = [&](const ErrorStats& e) {
+    json o{{"cases", e.cases}, {"rel_cases", e.rel_cases}, {"max_rel", num(e.max_rel)}, {"p99_rel", num(e.p99_rel)},
+           {"wc_cases", e.wc_cases}, {"nan", e.nan}, {"inf", e.inf}, {"neg", e.neg}};
+    if (e.wc_cases) o["wc_max_rel"] = num(e.wc_max_rel), o["wc_p99_rel"] = num(e.wc_p99_rel);
+    if (e.has_E) o["max_E"] = num(e.max_E), o["p99_E"] = num(e.p99_E);
+    return o;
   };
   for (const auto& x : r.models->rows) {
     json o{{"implementation", x.impl->label}, {"family", x.impl->family}, {"function", x.impl->fn.name},
@@ -151,19 +168,22 @@ std::string report_json(const BenchReport& r) {
 }
 
 std::string report_csv(const BenchReport& r) {
-  std::string s = "kind,implementation,target,ns_median,ns_min,ns_max,ratio,max_rel,p99_rel,max_rel_ours,p99_rel_ours,"
-                  "hard_nan,hard_inf,hard_neg,ir_per_eval,extra\n";
+  std::string s = "kind,implementation,target,ns_median,ns_min,ns_max,ratio,max_rel,p99_rel,max_E,p99_E,wc_max_rel,"
+                  "wc_p99_rel,max_rel_ours,p99_rel_ours,hard_nan,hard_inf,hard_neg,ir_per_eval,extra\n";
+  auto opt = [](bool have, double v) { return have ? fmt::format("{:.6g}", v) : std::string(); };
   for (const auto& x : r.models->rows) {
     if (!x.ok) {
-      s += fmt::format("model,{},{},,,,,,,,,,,,,\"failed\"\n", x.impl->label, x.target.name());
+      s += fmt::format("model,{},{},,,,,,,,,,,,,,,,,\"failed\"\n", x.impl->label, x.target.name());
       continue;
     }
-    s += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},{},{},{},{},{},{},\n",
+    const bool ours = !x.impl->ours_name.empty();
+    s += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},{},{},{},{},{},{},{},{},{},{},\n",
                      x.impl->family == "shadekit" ? "model" : "peer", x.impl->label, x.target.name(), x.net_ns.median,
                      x.net_ns.min, x.net_ns.max, x.ratio, x.err.max_rel, x.err.p99_rel,
-                     x.impl->ours_name.empty() ? "" : fmt::format("{:.6g}", x.err_ours.max_rel),
-                     x.impl->ours_name.empty() ? "" : fmt::format("{:.6g}", x.err_ours.p99_rel), x.hard.nan, x.hard.inf,
-                     x.hard.neg, x.ir_per_eval >= 0 ? fmt::format("{:.2f}", x.ir_per_eval) : "");
+                     opt(x.err.has_E, std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0)), opt(x.err.has_E, x.err.p99_E),
+                     opt(x.err.wc_cases > 0, x.err.wc_max_rel), opt(x.err.wc_cases > 0, x.err.wc_p99_rel),
+                     opt(ours, x.err_ours.max_rel), opt(ours, x.err_ours.p99_rel), x.hard.nan, x.hard.inf, x.hard.neg,
+                     x.ir_per_eval >= 0 ? fmt::format("{:.2f}", x.ir_per_eval) : "");
   }
   if (r.uber)
     for (const auto& u : *r.uber)
@@ -181,12 +201,12 @@ std::string report_svg(const BenchReport& r) {
     if (!x.ok) continue;
     if (target.empty()) target = x.target.name();
     if (x.target.name() != target) continue;  // one target: the first
-    pts.push_back({x.impl->label, x.net_ns.median, x.err.max_rel, x.impl->family});
+    pts.push_back({x.impl->label, x.net_ns.median, x.err.wc_cases ? x.err.wc_max_rel : x.err.max_rel, x.impl->family});
   }
   PlotSpec sp;
   sp.title = fmt::format("speed vs error, target {} ({}), {}", target, r.backend, r.models->renderer);
   sp.x_label = "ns per evaluation per pixel (empty shader subtracted), log";
-  sp.y_label = "max relative error against its reference, log";
+  sp.y_label = "max relative error against its reference, well-conditioned cases (N.L, N.V >= 0.05), log";
   return svg_scatter(pts, sp);
 }
 

@@ -133,6 +133,7 @@ std::vector<BenchImpl> discover_shadekit(const ModelBenchOptions& o, std::vector
       b.fn = fn;
       b.oracle = variant ? "reference of " + variants[fn.name] : "reference";
       b.ref = r->eval;
+      b.pole = r->backscatter_horizon_pole;
       std::string err;
       fs::path tf = o.tests_dir / (m.stem().string() + ".toml");
       if (!load_impl_tests(tf, fn.name, &b, &err)) {
@@ -221,40 +222,14 @@ bool make_timing_draw(const BenchImpl& impl, const Target& t, const ModelBenchOp
   return true;
 }
 
-ErrorStats error_stats(const FunctionSig& fn, const std::vector<float>& inputs, int cases,
-                       const std::vector<float>& gpu, const RefEval& ref, double abs_floor) {
-  ErrorStats s;
-  s.cases = cases;
-  const int comps = fn.input_components();
-  std::vector<double> args(static_cast<std::size_t>(comps));
-  std::vector<double> rels;
-  rels.reserve(static_cast<std::size_t>(cases));
-  for (int c = 0; c < cases; ++c) {
-    double g = gpu[static_cast<std::size_t>(c)];
-    if (std::isnan(g)) ++s.nan;
-    else if (std::isinf(g)) ++s.inf;
-    else if (g < 0) ++s.neg;
-    if (!ref) continue;
-    for (int k = 0; k < comps; ++k) args[static_cast<std::size_t>(k)] = inputs[static_cast<std::size_t>(c) * comps + k];
-    double w = 0;
-    ref(args.data(), &w);
-    if (!(std::fabs(w) > abs_floor)) continue;  // NaN references are skipped too
-    double rel = std::isfinite(g) ? std::fabs(g - w) / std::fabs(w) : INFINITY;
-    rels.push_back(rel);
-  }
-  s.rel_cases = static_cast<long long>(rels.size());
-  if (!rels.empty()) {
-    auto p99 = rels.begin() + static_cast<std::ptrdiff_t>(std::min(rels.size() - 1, rels.size() * 99 / 100));
-    std::nth_element(rels.begin(), p99, rels.end());
-    s.p99_rel = *p99;
-    s.max_rel = *std::max_element(p99, rels.end());
-  }
-  return s;
-}
-
 ModelBenchRun run_model_bench(const std::vector<BenchImpl>& impls, const ModelBenchOptions& o) {
   ModelBenchRun run;
   const int px = o.size * o.size;
+  struct References {
+    bool ok = false;
+    RefValues regular, hard, ours;  // ours: exact values only
+  };
+  std::map<const BenchImpl*, References> refs;
   for (const Target& t : o.targets) {
     struct Pending {
       const BenchImpl* impl;
@@ -346,9 +321,26 @@ ModelBenchRun run_model_bench(const std::vector<BenchImpl>& impls, const ModelBe
           p.r.ok = false;
           p.r.error = fd.ok ? ed.error : fd.error;
         } else {
-          p.r.err = error_stats(p.impl->fn, p.in, p.n, out, p.impl->ref, p.impl->abs_floor);
-          if (p.impl->ours) p.r.err_ours = error_stats(p.impl->fn, p.in, p.n, out, p.impl->ours, p.impl->abs_floor);
-          p.r.hard = error_stats(p.impl->fn, p.hard_in, p.hard_n, hout, p.impl->ref, p.impl->abs_floor);
+          // The reference and S do not depend on the target: computed for the first, kept.
+          auto& cached = refs[p.impl];
+          if (!cached.ok) {
+            cached.regular = bench_reference(p.impl->fn, p.impl->ref, p.impl->pole, p.in, p.n);
+            cached.hard = bench_reference(p.impl->fn, p.impl->ref, p.impl->pole, p.hard_in, p.hard_n);
+            if (p.impl->ours) {
+              RefValues& o = cached.ours;
+              o.exact.assign(static_cast<std::size_t>(p.n), 0.0);
+              const int comps = p.impl->fn.input_components();
+              std::vector<double> args(static_cast<std::size_t>(comps));
+              for (int c = 0; c < p.n; ++c) {
+                for (int k = 0; k < comps; ++k) args[static_cast<std::size_t>(k)] = p.in[static_cast<std::size_t>(c) * comps + k];
+                p.impl->ours(args.data(), &o.exact[static_cast<std::size_t>(c)]);
+              }
+            }
+            cached.ok = true;
+          }
+          p.r.err = error_stats(p.impl->fn, p.in, p.n, out, cached.regular, true, p.impl->abs_floor);
+          if (p.impl->ours) p.r.err_ours = error_stats(p.impl->fn, p.in, p.n, out, cached.ours, false, p.impl->abs_floor);
+          p.r.hard = error_stats(p.impl->fn, p.hard_in, p.hard_n, hout, cached.hard, true, p.impl->abs_floor);
           double empty_med = spread_of(ed.frame_ns).median;
           std::vector<double> net, gross, emp;
           for (double ns : fd.frame_ns) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_error.h"
 #include "bench/timing_child.h"
 #include "common/diagnostic.h"
 #include "common/target.h"
@@ -24,8 +25,6 @@
 
 namespace sk {
 
-using RefEval = std::function<void(const double* args, double* result)>;
-
 // One implementation to bench: a shadekit function or a peer's adapter.
 struct BenchImpl {
   std::string family;      // "shadekit", "stackgl", "lygia"
@@ -34,17 +33,12 @@ struct BenchImpl {
   FunctionSig fn;
   std::string oracle;      // what `ref` is: "reference", "reference of sk_oren_nayar", ...
   RefEval ref;             // the formula this implementation claims (or actually implements)
+  bool pole = false;       // ref has no limit at the backscatter horizon (registry flag; S infinite)
   std::string ours_name;   // peers: our model of the same name ("" when none)
   RefEval ours;            // peers: our reference of that model
   FunctionTest regular, hard;  // input generators (count overridden), from tests/functions
   double abs_floor = 1e-7;     // values below are excluded from the relative statistics
   std::string notes;       // where the formula differs from ours
-};
-
-struct ErrorStats {
-  long long cases = 0, rel_cases = 0;
-  double max_rel = 0, p99_rel = 0;
-  long long nan = 0, inf = 0, neg = 0;  // of the GPU values
 };
 
 struct ImplResult {
@@ -56,9 +50,9 @@ struct ImplResult {
   Spread gross_ns;        // whole frame of the function shader / pixels
   Spread empty_ns;        // whole frame of the empty shader / pixels
   double ratio = 0;       // gross median / sk_lambert's gross median (same target, same run)
-  ErrorStats err;         // against `ref` on the regular inputs
+  ErrorStats err;         // against `ref` on the regular inputs (E, well-conditioned relative error)
   ErrorStats err_ours;    // peers: against our reference of the same named model
-  ErrorStats hard;        // hard-case set: counts (and error against `ref`)
+  ErrorStats hard;        // hard-case set: counts and E against `ref`
   double ir_per_eval = -1;  // --callgrind: (Ir(fn) - Ir(empty)) / (K * pixels); < 0: not measured
   double ir_gross = -1;     // Ir(fn) / pixels
 };
@@ -99,9 +93,6 @@ bool make_timing_draw(const BenchImpl& impl, const Target& t, const ModelBenchOp
 // Makes the size^2 regular inputs (or the hard-case set) of an implementation.
 bool make_impl_inputs(const BenchImpl& impl, bool hard, int cases, std::vector<float>* inputs, int* n,
                       std::string* error);
-
-ErrorStats error_stats(const FunctionSig& fn, const std::vector<float>& inputs, int cases,
-                       const std::vector<float>& gpu, const RefEval& ref, double abs_floor);
 
 struct ModelBenchRun {
   std::vector<ImplResult> rows;
