@@ -78,7 +78,9 @@ TEST(bench_discovery, finds_every_model_and_variant) {
   for (const char* want : {"sk_lambert", "sk_phong", "sk_blinn_phong", "sk_toon", "sk_schlick", "sk_schlick_pow",
                            "sk_oren_nayar", "sk_oren_nayar_paper", "sk_oren_nayar_qualitative", "sk_oren_nayar_fast",
                            "sk_ashikhmin_shirley_diffuse", "sk_ashikhmin_shirley_specular", "sk_ward", "sk_ward_fast",
-                           "sk_ward_anisotropic", "sk_cook_torrance"})
+                           "sk_ward_anisotropic", "sk_cook_torrance", "sk_fresnel_dielectric", "sk_phong_normalized",
+                           "sk_blinn_phong_normalized", "sk_blinn_phong_normalized_approx", "sk_cook_torrance_walter",
+                           "sk_ward_normalized"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   EXPECT_EQ(names.front(), "sk_lambert");
 }

@@ -134,9 +134,11 @@ std::vector<BenchImpl> discover_shadekit(const ModelBenchOptions& o, std::vector
       b.oracle = variant ? "reference of " + variants[fn.name] : "reference";
       b.ref = r->eval;
       b.pole = r->backscatter_horizon_pole;
+      // The module's test file, else the function's own (sk_phong_normalized: phong_normalized.toml).
       std::string err;
       fs::path tf = o.tests_dir / (m.stem().string() + ".toml");
-      if (!load_impl_tests(tf, fn.name, &b, &err)) {
+      const fs::path own = o.tests_dir / (fn.name.substr(fn.name.rfind("sk_", 0) == 0 ? 3 : 0) + ".toml");
+      if (!load_impl_tests(tf, fn.name, &b, &err) && !(fs::exists(own) && load_impl_tests(tf = own, fn.name, &b, &err))) {
         diags->push_back({tf.string(), 0, 0, Severity::Warning, err, "bench"});
         continue;
       }
