@@ -32,7 +32,11 @@ struct RefValues {
 // x_i+ and x_i- are x with component i replaced by its neighbouring floats; "near a gate":
 // f(x) or one of those f(x_i+-) is 0 or not finite (the models' gates give 0); x_p is x with
 // every component moved to its upper or lower neighbour at once (signs hashed from the case
-// index). A NaN or one-sided infinite change counts as infinite. floor = ulp_floor(f(x)).
+// index). A move that crosses a gate is bisected to it, the largest change on the way counting
+// (next to a pole at the gate's edge those values are what the box holds). A NaN or one-sided
+// infinite change counts as infinite, and so does a box within a float step of L = -V on the
+// horizon for a reference flagged backscatter_horizon_pole (its value has no limit there).
+// floor = ulp_floor(f(x)).
 // Work is split over threads; the values do not depend on how.
 void eval_reference(const RefBinding& b, const FunctionSig& fn, const std::vector<float>& inputs,
                     int cases, bool sensitivity, RefValues* out);
