@@ -1,6 +1,7 @@
 // shadekit/common.glsl: constants, safe math and the tangent frame shared by every model.
 // Conventions (docs/shading-models.md, docs/models/README.md): N, L, V (and tangents) are unit
-// vectors in eye space; L points to the light, V to the viewer; H = normalize(L + V). The
+// vectors in eye space; L points to the light, V to the viewer; H = normalize(L + V), formed
+// from sk_half_sum(L, V) (the sum of the unit vectors the inputs round, near backscatter). The
 // modules do not normalize their inputs (the fragment stage does, once): the double references
 // in tools/reference normalize, and the tests feed unit vectors rounded to float.
 // Every guard below exists because GLSL leaves the unguarded case undefined or NaN:
@@ -56,6 +57,33 @@ vec3 sk_safe_normalize(vec3 v, vec3 fallback) {
   if (!(m > 0.0)) return fallback;  // zero (or NaN): no direction
   vec3 s = v / m;                   // largest component +-1: dot(s, s) in [1, 3]
   return s * inversesqrt(dot(s, s));
+}
+
+// (|v|^2 - 1)/2 for a float vector of length ~1 (a unit vector rounded to float), to ~1e-11
+// where dot(v, v) - 1 would carry dot's own rounding (6e-8, as large as the excess itself).
+// Each component splits as hi + lo, hi with 12 fractional bits (v = k 2^-24 at most 24 bits),
+// so every step is exact in float but the last sum of the small cross terms:
+//   hi^2 = j^2 2^-24 (j <= 4096), hi.x^2 - 1 + hi.y^2 + hi.z^2 a sum of multiples of 2^-24
+//   below 1, lo = v - hi (|lo| <= 2^-13), v^2 - hi^2 = (2 hi + lo) lo.
+// No fma or `precise` needed (GLSL 1.20 and ES have neither); a fused multiply-add is at least
+// as exact at every step.
+float sk_unit_excess(vec3 v) {
+  vec3 hi = floor(v * 4096.0 + 0.5) * (1.0 / 4096.0);   // exact
+  vec3 lo = v - hi;                                      // exact
+  float e = (hi.x * hi.x - 1.0) + hi.y * hi.y + hi.z * hi.z;  // exact
+  return 0.5 * (e + dot(2.0 * hi + lo, lo));             // error ~2^-37
+}
+
+// L + V for the half vector, as L/|L| + V/|V| to first order in the inputs' length error.
+// Unit vectors rounded to float have lengths 1 +- ~3e-8 (their largest component's rounding),
+// and near backscatter (L ~ -V) that turns normalize(L + V) by e/|L + V|, far more than the
+// rounding of their directions (docs/function-tests.md, "Backscatter"): there the sum is taken
+// of the unit vectors, L (1 - e_L) + V (1 - e_V). Elsewhere (|L + V| >= 1/2) the turn is below
+// 2 e, the rounding of H itself, and the plain sum is kept.
+vec3 sk_half_sum(vec3 L, vec3 V) {
+  vec3 s = L + V;
+  if (dot(s, s) < 0.25) s -= sk_unit_excess(L) * L + sk_unit_excess(V) * V;  // 2 x 12 flops, rare
+  return s;
 }
 
 // The lobe rule of Phong and Blinn-Phong (the reference's clamped_pow): max(0, x)^s with

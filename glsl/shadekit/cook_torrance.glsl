@@ -37,9 +37,10 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors
+  vec3 H = sk_safe_normalize(h, N);                  // h != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
-  float h_dot_v = 0.5 * length(L + V);               // = H.V = H.L, symmetric in L and V
+  float h_dot_v = 0.5 * length(h);                   // = H.V = H.L, symmetric in L and V
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
   float r2 = r * r;
   float c2 = c * c;

@@ -39,7 +39,7 @@ float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  vec3 H = sk_safe_normalize(sk_half_sum(L, V), N);  // L + V != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
   float c2 = c * c;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: exp(-inf) = 0, no inf/0
@@ -57,7 +57,7 @@ float sk_ward_fast(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  vec3 H = sk_safe_normalize(sk_half_sum(L, V), N);  // L + V != 0 here, maybe tiny
   float c2 = min(dot(N, H), 1.0);
   c2 *= c2;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
@@ -76,7 +76,7 @@ float sk_ward_anisotropic(vec3 N, vec3 L, vec3 V, vec3 X, vec3 Y, float ax, floa
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(L + V, N);              // L + V != 0 here, maybe tiny
+  vec3 H = sk_safe_normalize(sk_half_sum(L, V), N);  // L + V != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
   float c2 = c * c;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
@@ -97,8 +97,9 @@ float sk_ward_normalized(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  float hn = cos_l + cos_v;                           // h.N, > 0 here
-  vec3 t = cross(N, L + V);
+  vec3 h = sk_half_sum(L, V);                         // L + V of the unit vectors
+  float hn = dot(N, h);                               // h.N = N.L + N.V, > 0 here
+  vec3 t = cross(N, h);
   // (h.N)^2 floored like the other models' poles (L = -V, both grazing: h.N -> 0): below
   // 1e-35 it would underflow and make tan^2 0/0 when h is along N.
   float hn2 = max(hn * hn, SK_MIN_DENOMINATOR);
