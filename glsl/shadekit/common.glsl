@@ -59,31 +59,19 @@ vec3 sk_safe_normalize(vec3 v, vec3 fallback) {
   return s * inversesqrt(dot(s, s));
 }
 
-// (|v|^2 - 1)/2 for a float vector of length ~1 (a unit vector rounded to float), to ~1e-11
-// where dot(v, v) - 1 would carry dot's own rounding (6e-8, as large as the excess itself).
-// Each component splits as hi + lo, hi with 12 fractional bits (v = k 2^-24 at most 24 bits),
-// so every step is exact in float but the last sum of the small cross terms:
-//   hi^2 = j^2 2^-24 (j <= 4096), hi.x^2 - 1 + hi.y^2 + hi.z^2 a sum of multiples of 2^-24
-//   below 1, lo = v - hi (|lo| <= 2^-13), v^2 - hi^2 = (2 hi + lo) lo.
-// No fma or `precise` needed (GLSL 1.20 and ES have neither); a fused multiply-add is at least
-// as exact at every step.
-float sk_unit_excess(vec3 v) {
-  vec3 hi = floor(v * 4096.0 + 0.5) * (1.0 / 4096.0);   // exact
-  vec3 lo = v - hi;                                      // exact
-  float e = (hi.x * hi.x - 1.0) + hi.y * hi.y + hi.z * hi.z;  // exact
-  return 0.5 * (e + dot(2.0 * hi + lo, lo));             // error ~2^-37
-}
-
-// L + V for the half vector, as L/|L| + V/|V| to first order in the inputs' length error.
-// Unit vectors rounded to float have lengths 1 +- ~3e-8 (their largest component's rounding),
-// and near backscatter (L ~ -V) that turns normalize(L + V) by e/|L + V|, far more than the
-// rounding of their directions (docs/function-tests.md, "Backscatter"): there the sum is taken
-// of the unit vectors, L (1 - e_L) + V (1 - e_V). Elsewhere (|L + V| >= 1/2) the turn is below
-// 2 e, the rounding of H itself, and the plain sum is kept.
+// L + V for the half vector, as the sum of the unit vectors L/|L| + V/|V| to first order in
+// the inputs' length error. Unit vectors rounded to float are 1 +- ~3e-8 long (their largest
+// component's rounding, while the other components resolve the direction far more finely), and
+// near backscatter (L ~ -V) normalize(L + V) would turn that into a direction error of
+// e/|L + V| (docs/function-tests.md, "Backscatter"). With e_L = (|L|^2 - 1)/2:
+//   L (1 - e_L) + V (1 - e_V) = (1 - (e_L + e_V)/2)(L + V) - (e_L - e_V)/2 (L - V),
+// the first part only scales H; and e_L - e_V = (|L|^2 - |V|^2)/2 = (L - V).(L + V)/2 exactly,
+// whose float evaluation errs relative to |L + V| (L + V is exact where it cancels): no
+// dot(L, L) - 1, whose own rounding (6e-8) is the size of the excess.
 vec3 sk_half_sum(vec3 L, vec3 V) {
   vec3 s = L + V;
-  if (dot(s, s) < 0.25) s -= sk_unit_excess(L) * L + sk_unit_excess(V) * V;  // 2 x 12 flops, rare
-  return s;
+  vec3 d = L - V;
+  return s - (0.25 * dot(d, s)) * d;  // 1 dot, 2 vec mad
 }
 
 // The lobe rule of Phong and Blinn-Phong (the reference's clamped_pow): max(0, x)^s with

@@ -1,41 +1,10 @@
 #include "bench/bench_error.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "run/compare.h"
 
 namespace sk {
-
-namespace {
-
-// Max and 99th percentile of v (reordered); both 0 when empty.
-void max_p99(std::vector<double>& v, double* max, double* p99) {
-  *max = *p99 = 0;
-  if (v.empty()) return;
-  auto at = v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size() - 1, v.size() * 99 / 100));
-  std::nth_element(v.begin(), at, v.end());
-  *p99 = *at;
-  *max = *std::max_element(at, v.end());
-}
-
-int vec3_at(const FunctionSig& fn, const char* name) {
-  int k = 0;
-  for (const auto& p : fn.params) {
-    if (p.out) continue;
-    if (p.name == name && p.type.components == 3) return k;
-    k += p.type.components;
-  }
-  return -1;
-}
-
-double cosine(const float* a, const float* b) {
-  double d = 0, la = 0, lb = 0;
-  for (int i = 0; i < 3; ++i) d += double(a[i]) * b[i], la += double(a[i]) * a[i], lb += double(b[i]) * b[i];
-  return la > 0 && lb > 0 ? d / std::sqrt(la * lb) : 0;
-}
-
-}  // namespace
 
 RefValues bench_reference(const FunctionSig& fn, const RefEval& ref, bool backscatter_horizon_pole,
                           const std::vector<float>& inputs, int cases) {
@@ -63,7 +32,7 @@ ErrorStats error_stats(const FunctionSig& fn, const std::vector<float>& inputs, 
   s.cases = cases;
   s.has_E = with_s;
   const int comps = fn.input_components();
-  const int n = vec3_at(fn, "N"), l = vec3_at(fn, "L"), v = vec3_at(fn, "V");
+  const int n = vec3_offset(fn, "N"), l = vec3_offset(fn, "L"), v = vec3_offset(fn, "V");
   std::vector<double> rels, wc, es;
   rels.reserve(static_cast<std::size_t>(cases));
   if (with_s) es.reserve(static_cast<std::size_t>(cases));

@@ -34,6 +34,27 @@ std::string eval_header(const FunctionSig& fn) {
   return h;
 }
 
+void write_replay(const Comparison& c, const std::vector<int>& failing, const std::filesystem::path& dir,
+                  const std::string& file_stem, TestOutcome* r) {
+  const FunctionSig& fn = c.spec->fn;
+  const int comps = fn.input_components();
+  std::string csv = "# failing cases of " + c.test->name + " on " + c.spec->target.name() +
+                    "; replay with shadekit eval\n" + eval_header(fn) + "\n";
+  for (int k : failing) {
+    const float* in = &c.spec->inputs[static_cast<std::size_t>(k) * comps];
+    for (int j = 0; j < comps; ++j) csv += (j ? "," : "") + format_float(in[j]);
+    csv += "\n";
+  }
+  std::string name = file_stem + "." + c.test->name + "." + c.spec->target.name() + ".failed.csv";
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_') ch = '_';
+  std::filesystem::path path = dir / name;
+  std::string err;
+  if (write_file_atomic(path, csv, &err)) r->replay_file = display_path(std::filesystem::absolute(path));
+}
+
+}  // namespace
+
 // Max and 99th percentile of v (reordered); both 0 when empty.
 void max_p99(std::vector<double>& v, double* max, double* p99) {
   *max = *p99 = 0;
@@ -66,27 +87,6 @@ double cosine(const float* a, const float* b) {
   }
   return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0;
 }
-
-void write_replay(const Comparison& c, const std::vector<int>& failing, const std::filesystem::path& dir,
-                  const std::string& file_stem, TestOutcome* r) {
-  const FunctionSig& fn = c.spec->fn;
-  const int comps = fn.input_components();
-  std::string csv = "# failing cases of " + c.test->name + " on " + c.spec->target.name() +
-                    "; replay with shadekit eval\n" + eval_header(fn) + "\n";
-  for (int k : failing) {
-    const float* in = &c.spec->inputs[static_cast<std::size_t>(k) * comps];
-    for (int j = 0; j < comps; ++j) csv += (j ? "," : "") + format_float(in[j]);
-    csv += "\n";
-  }
-  std::string name = file_stem + "." + c.test->name + "." + c.spec->target.name() + ".failed.csv";
-  for (char& ch : name)
-    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_') ch = '_';
-  std::filesystem::path path = dir / name;
-  std::string err;
-  if (write_file_atomic(path, csv, &err)) r->replay_file = display_path(std::filesystem::absolute(path));
-}
-
-}  // namespace
 
 double error_in_s(float g, double exact, double S) {
   if (std::isnan(g) || std::isnan(exact)) return INFINITY;

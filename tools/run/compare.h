@@ -36,6 +36,15 @@ void compare(const Comparison& c, const std::filesystem::path& failures_dir,
 // neighbouring float input is a pole or undefined: rounding alone can give anything).
 double error_in_s(float g, double exact, double S);
 
+// Max and 99th percentile of v (reordered); both 0 when empty.
+void max_p99(std::vector<double>& v, double* max, double* p99);
+
+// Offset of fn's 3-component in-parameter `name` in a case's inputs, or -1.
+int vec3_offset(const FunctionSig& fn, const char* name);
+
+// The cosine of the angle between two float 3-vectors, in double (0 for a zero vector).
+double cosine(const float* a, const float* b);
+
 // "N=(0,0,1) L=(...)" for one case.
 std::string describe_inputs(const FunctionSig& fn, const float* in);
 
