@@ -7,7 +7,7 @@
 namespace sk {
 
 RefValues bench_reference(const FunctionSig& fn, const RefEval& ref, bool backscatter_horizon_pole,
-                          const std::vector<float>& inputs, int cases) {
+                          const std::vector<float>& inputs, int cases, bool with_s) {
   ref::RefFunction rf;
   rf.glsl_name = fn.name;
   rf.result_components = 1;
@@ -22,7 +22,7 @@ RefValues bench_reference(const FunctionSig& fn, const RefEval& ref, bool backsc
     b.args += p.type.components;
   }
   RefValues v;
-  eval_reference(b, fn, inputs, cases, true, &v);
+  eval_reference(b, fn, inputs, cases, with_s, &v);
   return v;
 }
 

@@ -26,9 +26,9 @@ struct ErrorStats {
 // The reference's exact values and S on `cases` cases of fn's inputs, for a formula given as a
 // function of fn's in-parameters in order (a registry reference or a peer's own formula).
 // backscatter_horizon_pole: the registry's flag (reference/registry.h), for S where the value has
-// no limit. One result component.
+// no limit. One result component. Without with_s only the exact values (S empty).
 RefValues bench_reference(const FunctionSig& fn, const RefEval& ref, bool backscatter_horizon_pole,
-                          const std::vector<float>& inputs, int cases);
+                          const std::vector<float>& inputs, int cases, bool with_s = true);
 
 // The GPU values' statistics. With_s: `exact` has S (E computed); without, only exact values.
 ErrorStats error_stats(const FunctionSig& fn, const std::vector<float>& inputs, int cases, const std::vector<float>& gpu,

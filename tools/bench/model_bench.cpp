@@ -138,7 +138,9 @@ std::vector<BenchImpl> discover_shadekit(const ModelBenchOptions& o, std::vector
       std::string err;
       fs::path tf = o.tests_dir / (m.stem().string() + ".toml");
       const fs::path own = o.tests_dir / (fn.name.substr(fn.name.rfind("sk_", 0) == 0 ? 3 : 0) + ".toml");
-      if (!load_impl_tests(tf, fn.name, &b, &err) && !(fs::exists(own) && load_impl_tests(tf = own, fn.name, &b, &err))) {
+      bool loaded = load_impl_tests(tf, fn.name, &b, &err);
+      if (!loaded && fs::exists(own)) loaded = load_impl_tests(tf = own, fn.name, &b, &err);
+      if (!loaded) {
         diags->push_back({tf.string(), 0, 0, Severity::Warning, err, "bench"});
         continue;
       }
@@ -328,16 +330,7 @@ ModelBenchRun run_model_bench(const std::vector<BenchImpl>& impls, const ModelBe
           if (!cached.ok) {
             cached.regular = bench_reference(p.impl->fn, p.impl->ref, p.impl->pole, p.in, p.n);
             cached.hard = bench_reference(p.impl->fn, p.impl->ref, p.impl->pole, p.hard_in, p.hard_n);
-            if (p.impl->ours) {
-              RefValues& o = cached.ours;
-              o.exact.assign(static_cast<std::size_t>(p.n), 0.0);
-              const int comps = p.impl->fn.input_components();
-              std::vector<double> args(static_cast<std::size_t>(comps));
-              for (int c = 0; c < p.n; ++c) {
-                for (int k = 0; k < comps; ++k) args[static_cast<std::size_t>(k)] = p.in[static_cast<std::size_t>(c) * comps + k];
-                p.impl->ours(args.data(), &o.exact[static_cast<std::size_t>(c)]);
-              }
-            }
+            if (p.impl->ours) cached.ours = bench_reference(p.impl->fn, p.impl->ours, false, p.in, p.n, false);
             cached.ok = true;
           }
           p.r.err = error_stats(p.impl->fn, p.in, p.n, out, cached.regular, true, p.impl->abs_floor);
