@@ -39,8 +39,10 @@ float sk_acos_poly(float c, float s) {
 
 // max(0, N.L) (C1 + chi + eps) given the geometry (the reference's full_model).
 //   ci = N.L > 0, cr = clamp(N.V, 0, 1), si/sr the sines, ti/tr the angles.
+//   one_minus_abs_gamma = 1 - |gamma|, passed in because near gamma = -+1 it must come from an
+//   identity, not from 1 - |gamma| (see sk_oren_nayar_one_minus_abs_gamma).
 float sk_oren_nayar_full(float ci, float cr, float si, float sr, float ti, float tr,
-                         float gamma, float roughness) {
+                         float gamma, float one_minus_abs_gamma, float roughness) {
   float alpha = max(ti, tr);
   float beta = min(ti, tr);
   float sin_a = ti > tr ? si : sr;
@@ -65,13 +67,32 @@ float sk_oren_nayar_full(float ci, float cr, float si, float sr, float ti, float
   }
   float ab = 4.0 * alpha * beta / (SK_PI * SK_PI);
   float c3 = 0.125 * k * ab * ab;
-  float value = ci * c1 + gamma * c2 * nl_tan_beta + (1.0 - abs(gamma)) * c3 * nl_tan_half;
+  float value = ci * c1 + gamma * c2 * nl_tan_beta + one_minus_abs_gamma * c3 * nl_tan_half;
   return max(0.0, value);  // the formula dips below 0 near grazing forward scattering
 }
 
-// cos(delta phi): dot of the normalized projections; 0 where one vanishes (V = N, L = N).
-float sk_oren_nayar_cos_dphi(vec3 pl, vec3 pv) {
-  return clamp(dot(sk_safe_normalize(pv, vec3(0.0)), sk_safe_normalize(pl, vec3(0.0))), -1.0, 1.0);
+// 1 - |gamma| for gamma = pv.pl, the projections pl = L - N (N.L), pv = V - N (N.V) of unit
+// vectors (|pl|^2 = 1 - (N.L)^2). Near gamma = -+1 (L and V on opposite or the same side, both
+// grazing) gamma is stationary: input rounding hardly moves it, while its float dot product
+// carries ~6e-8 of rounding, and eps multiplies 1 - |gamma| by C3 tan((alpha + beta)/2), ~60 at
+// 89 degrees: that alone cost E = 64 in the grazing corner of the error maps. The identity
+//   1 - s gamma = (|pl - s pv|^2 + (1 - |pl|^2) + (1 - |pv|^2)) / 2,  s = sign(gamma),
+// with 1 - |pl|^2 = (N.L)^2 has an error proportional to |pl - s pv|, as input rounding does.
+float sk_oren_nayar_one_minus_abs_gamma(vec3 pl, vec3 pv, float gamma, float cl, float cv) {
+  vec3 d = pl - (gamma < 0.0 ? -pv : pv);
+  return 0.5 * (dot(d, d) + cl * cl + cv * cv);  // 2 mad, 1 dot
+}
+
+// cos(delta phi): dot of the normalized projections; 0 where one vanishes (V = N, L = N),
+// and its 1 - |cos(delta phi)| as |nl - s nv|^2 / 2 (unit nl, nv; the reason as above).
+float sk_oren_nayar_cos_dphi(vec3 pl, vec3 pv, out float one_minus_abs) {
+  vec3 nl = sk_safe_normalize(pl, vec3(0.0)), nv = sk_safe_normalize(pv, vec3(0.0));
+  float c = clamp(dot(nv, nl), -1.0, 1.0);
+  vec3 d = nl - (c < 0.0 ? -nv : nv);
+  // A vanished projection has no azimuth (c := 0), so 1 - |c| = 1, not |nl|^2 / 2.
+  bool both = dot(nl, nl) > 0.5 && dot(nv, nv) > 0.5;
+  one_minus_abs = both ? min(0.5 * dot(d, d), 1.0) : 1.0;
+  return c;
 }
 
 // The shared geometry: sines from cross products, angles from sk_acos_poly.
@@ -95,21 +116,26 @@ bool sk_oren_nayar_geometry(vec3 N, vec3 L, vec3 V, out float ci, out float cr, 
 float sk_oren_nayar(vec3 N, vec3 L, vec3 V, float roughness) {
   float ci, cr, si, sr, ti, tr;
   if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
-  float gamma = clamp(dot(V - N * dot(N, V), L - N * ci), -1.0, 1.0);  // rounding only
-  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, roughness);
+  float cv = dot(N, V);
+  vec3 pl = L - N * ci, pv = V - N * cv;
+  float gamma = clamp(dot(pv, pl), -1.0, 1.0);  // rounding only
+  float g1 = min(sk_oren_nayar_one_minus_abs_gamma(pl, pv, gamma, ci, cv), 1.0);
+  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, g1, roughness);
 }
 
 float sk_oren_nayar_paper(vec3 N, vec3 L, vec3 V, float roughness) {
   float ci, cr, si, sr, ti, tr;
   if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
-  float gamma = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V));
-  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, roughness);
+  float g1;
+  float gamma = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V), g1);
+  return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, g1, roughness);
 }
 
 float sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) {
   float ci, cr, si, sr, ti, tr;
   if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
-  float cos_dphi = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V));
+  float unused;
+  float cos_dphi = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V), unused);
   float r2 = roughness * roughness;
   float a = 1.0 - 0.5 * r2 / (r2 + 0.33);
   float b = 0.45 * r2 / (r2 + 0.09);
