@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "bench/naive_twins.h"
 #include "bench/svg_plot.h"
 
 namespace sk {
@@ -19,6 +20,7 @@ std::string max_e(const ImplResult& x) {
   if (!x.err.has_E) return "n/a";
   return g3(std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0));
 }
+bool is_peer(const ImplResult& x) { return x.impl->family != "shadekit" && x.impl->family != "naive"; }
 std::string wc(const ErrorStats& e, bool p99) { return e.wc_cases ? g3(p99 ? e.wc_p99_rel : e.wc_max_rel) : "n/a"; }
 
 std::string method(const BenchReport& r) {
@@ -69,14 +71,14 @@ std::string report_markdown(const BenchReport& r, bool readme) {
   for (const auto& x : m.rows)
     if (x.impl->family == "shadekit") s += row(x);
   bool peers = false;
-  for (const auto& x : m.rows) peers |= x.impl->family != "shadekit";
+  for (const auto& x : m.rows) peers |= is_peer(x);
   if (peers) {
     s += "\n## Peers (same harness and inputs)\n\n";
     s += "| implementation | target | ns/eval | [min, max] | ratio to Lambert | max E (own formula) | wc max rel (own) | "
          "wc p99 rel (own) | ours | wc max rel vs ours | wc p99 rel vs ours | hard NaN / Inf / neg | Ir/eval |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& x : m.rows) {
-      if (x.impl->family == "shadekit") continue;
+      if (!is_peer(x)) continue;
       if (!x.ok) {
         s += fmt::format("| {} | {} | failed: {} ||||||||||| \n", x.impl->label, x.target.name(), x.error);
         continue;
@@ -91,7 +93,7 @@ std::string report_markdown(const BenchReport& r, bool readme) {
     s += "\nWhere the peers' formulas differ from ours:\n\n";
     std::string last;
     for (const auto& x : m.rows)
-      if (x.impl->family != "shadekit" && x.impl->label != last && !x.impl->notes.empty()) {
+      if (is_peer(x) && x.impl->label != last && !x.impl->notes.empty()) {
         bool dup = false;
         for (const auto& y : m.rows)
           if (&y == &x) break;
@@ -100,6 +102,7 @@ std::string report_markdown(const BenchReport& r, bool readme) {
         last = x.impl->label;
       }
   }
+  s += naive_markdown(m, 1.10);
   if (r.uber && !r.uber->empty()) {
     s += fmt::format("\n## Uber-program against specialized programs\n\n"
                      "glsl/programs/uber: a unit sphere (identity transforms, directional light, depth test) "
@@ -178,7 +181,7 @@ std::string report_csv(const BenchReport& r) {
     }
     const bool ours = !x.impl->ours_name.empty();
     s += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},{},{},{},{},{},{},{},{},{},{},\n",
-                     x.impl->family == "shadekit" ? "model" : "peer", x.impl->label, x.target.name(), x.net_ns.median,
+                     x.impl->family == "shadekit" ? "model" : (x.impl->family == "naive" ? "naive" : "peer"), x.impl->label, x.target.name(), x.net_ns.median,
                      x.net_ns.min, x.net_ns.max, x.ratio, x.err.max_rel, x.err.p99_rel,
                      opt(x.err.has_E, std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0)), opt(x.err.has_E, x.err.p99_E),
                      opt(x.err.wc_cases > 0, x.err.wc_max_rel), opt(x.err.wc_cases > 0, x.err.wc_p99_rel),

@@ -13,6 +13,7 @@
 #include "bench/bench_report.h"
 #include "bench/callgrind_bench.h"
 #include "bench/model_bench.h"
+#include "bench/naive_twins.h"
 #include "bench/peers.h"
 #include "bench/runner_bench.h"
 #include "bench/uber_bench.h"
@@ -30,7 +31,7 @@ struct ModelsArgs {
   std::vector<std::string> targets, only, callgrind_functions;
   std::string backend = "osmesa", format = "text", out, peer_cache = "build/.cache/peers", callgrind_child;
   int device = -1, size = 1024, frames = 10, warmup = 2, evals = 8, callgrind_size = 64;
-  bool callgrind = false, no_peers = false, no_uber = false;
+  bool callgrind = false, no_peers = false, no_uber = false, no_naive = false;
 };
 
 // Whether an ES 3 context can be made here (probed in a child: never disturbs this process).
@@ -95,7 +96,12 @@ int run_models(const ModelsArgs& a) {
   } else {
     peers.status = "not benchmarked (--no-peers)";
   }
+  if (!a.no_naive) o.include_dirs.push_back(kNaiveDir);
   std::vector<BenchImpl> impls = discover_shadekit(o, &diags);
+  if (!a.no_naive) {
+    std::vector<BenchImpl> n = make_naive_impls(impls, o, &diags);
+    impls.insert(impls.end(), std::make_move_iterator(n.begin()), std::make_move_iterator(n.end()));
+  }
   if (peers.available) {
     std::vector<BenchImpl> p = make_peer_impls(peers, o, &diags);
     impls.insert(impls.end(), std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
@@ -117,7 +123,11 @@ int run_models(const ModelsArgs& a) {
       std::cerr << "bench: built without valgrind/callgrind.h: --callgrind skipped\n";
     } else {
       std::vector<std::string> fns = a.callgrind_functions;
-      if (fns.empty()) fns = {"sk_lambert", "sk_phong", "sk_oren_nayar", "sk_oren_nayar_fast", "sk_ward", "sk_ward_fast", "sk_cook_torrance"};
+      if (fns.empty()) {  // the fast variants, and every default function with a naive twin and the twin
+        fns = {"sk_lambert", "sk_oren_nayar_fast", "sk_ward_fast"};
+        for (const auto& b : chosen)
+          if (b.family == "naive") fns.insert(fns.end(), {b.fn.name, twin_sibling(b.fn.name)});
+      }
       fs::path dir = fs::temp_directory_path() / fmt::format("shadekit-callgrind-{}", static_cast<long>(::getpid()));
       fs::create_directories(dir);
       std::string cg_target;  // 450 when benchmarked, else the first desktop target
@@ -131,7 +141,8 @@ int run_models(const ModelsArgs& a) {
         std::vector<std::string> args = {"bench", "models", "--only", row.impl->label, "--target", row.target.name(),
                                          "--size", std::to_string(a.callgrind_size), "--evals", std::to_string(a.evals),
                                          "--backend", a.backend, "--device", std::to_string(a.device), "--peer-cache", a.peer_cache};
-        if (a.no_peers || row.impl->family == "shadekit") args.push_back("--no-peers");
+        if (a.no_peers || (row.impl->family != "stackgl" && row.impl->family != "lygia")) args.push_back("--no-peers");
+        if (row.impl->family != "naive") args.push_back("--no-naive");
         double ir_fn = 0, ir_empty = 0;
         std::string err;
         std::string stem = (dir / row.impl->fn.name).string();
@@ -168,6 +179,7 @@ int run_models(const ModelsArgs& a) {
   if (a.callgrind) r.command += fmt::format(" --callgrind --callgrind-size {}", a.callgrind_size);
   if (a.no_peers) r.command += " --no-peers";
   if (a.no_uber) r.command += " --no-uber";
+  if (a.no_naive) r.command += " --no-naive";
   if (!a.out.empty()) r.command += " --out " + a.out;
   std::time_t now = std::time(nullptr);
   char buf[64];
@@ -228,6 +240,7 @@ void add_bench(CLI::App& app, Common&, int* exit_code) {
   md->add_option("--callgrind-function", ma->callgrind_functions, "Functions measured with --callgrind (default: 7)");
   md->add_flag("--no-peers", ma->no_peers, "Benchmark shadekit only");
   md->add_flag("--no-uber", ma->no_uber, "Skip the uber vs specialized table");
+  md->add_flag("--no-naive", ma->no_naive, "Skip the naive twins (tests/bench/naive)");
   md->add_option("--peer-cache", ma->peer_cache, "npm --prefix for the peers (git-ignored)")->capture_default_str();
   md->add_option("--callgrind-child", ma->callgrind_child, "internal")->group("");
   md->callback([ma, exit_code] { *exit_code = run_models(*ma); });

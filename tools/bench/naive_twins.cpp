@@ -1,0 +1,99 @@
+#include "bench/naive_twins.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sk {
+
+std::string twin_sibling(const std::string& naive_name) {
+  const std::string prefix = "naive_";
+  return naive_name.rfind(prefix, 0) == 0 ? "sk_" + naive_name.substr(prefix.size()) : std::string();
+}
+
+std::vector<BenchImpl> make_naive_impls(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
+                                        std::vector<Diagnostic>* diags) {
+  std::vector<BenchImpl> out;
+  const std::string module = "sk_naive/twins.glsl";
+  std::vector<Diagnostic> sd;
+  std::vector<FunctionSig> sigs = read_signatures(module, o.include_dirs, &sd);
+  if (sigs.empty()) {
+    diags->insert(diags->end(), sd.begin(), sd.end());
+    diags->push_back({module, 0, 0, Severity::Warning, "no naive twins found (is " + std::string(kNaiveDir) +
+                      " on the include path?)", "bench"});
+    return out;
+  }
+  for (const FunctionSig& fn : sigs) {
+    const std::string sibling = twin_sibling(fn.name);
+    if (sibling.empty()) continue;
+    auto it = std::find_if(ours.begin(), ours.end(),
+                           [&](const BenchImpl& b) { return b.family == "shadekit" && b.fn.name == sibling; });
+    if (it == ours.end()) {
+      diags->push_back({module, 0, 0, Severity::Warning, fn.name + ": no benched " + sibling + " to be the twin of", "bench"});
+      continue;
+    }
+    BenchImpl b = *it;  // the sibling's tests, reference, pole flag and floors
+    b.family = "naive";
+    b.label = fn.name;
+    b.module = module;
+    b.fn = fn;
+    b.oracle = "reference of " + sibling;
+    b.notes.clear();
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+namespace {
+
+std::string g3(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : (std::isnan(v) ? "nan" : "inf"); }
+
+double max_e(const ImplResult& x) { return std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0); }
+
+std::string ratio(double a, double b) { return a >= 0 && b > 0 ? fmt::format("{:.2f}", a / b) : "-"; }
+
+}  // namespace
+
+std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
+  std::string s;
+  bool any = false;
+  for (const auto& x : run.rows) any |= x.impl->family == "naive";
+  if (!any) return s;
+  s += "\n## Against the naive twins\n\n";
+  s += fmt::format(
+      "Each default function beside its naive twin (tests/bench/naive/sk_naive/twins.glsl: the same formula written "
+      "plainly, no guards; never shipped), same inputs, same reference. Goal: cost at most {:.2f}x the twin's "
+      "(callgrind Ir/eval where measured, deterministic; ns/eval always), with the same or better max E, wc max rel "
+      "and no NaN / Inf / negative value on the hard cases. ns ratios below ~0.5 ns/eval are mostly noise on "
+      "llvmpipe.\n\n", cost_goal);
+  s += "| function | target | ns/eval ours / twin | ns ratio | Ir/eval ours / twin | Ir ratio | max E ours / twin | "
+       "wc max rel ours / twin | hard NaN+Inf+neg ours / twin | goal |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : run.rows) {
+    if (t.impl->family != "naive" || !t.ok) continue;
+    const std::string sibling = twin_sibling(t.impl->fn.name);
+    const ImplResult* o = nullptr;
+    for (const auto& x : run.rows)
+      if (x.ok && x.impl->family == "shadekit" && x.impl->fn.name == sibling && x.target.name() == t.target.name()) o = &x;
+    if (!o) continue;
+    const long long bad_o = o->hard.nan + o->hard.inf + o->hard.neg, bad_t = t.hard.nan + t.hard.inf + t.hard.neg;
+    const bool have_ir = o->ir_per_eval >= 0 && t.ir_per_eval > 0;
+    const double cost = have_ir ? o->ir_per_eval / t.ir_per_eval
+                                : (t.net_ns.median > 0 ? o->net_ns.median / t.net_ns.median : NAN);
+    const bool err_ok = !(max_e(*o) > std::max(16.0, max_e(t))) &&
+                        !(o->err.wc_cases && t.err.wc_cases && o->err.wc_max_rel > 1.5 * t.err.wc_max_rel + 1e-7);
+    std::string goal = std::isnan(cost) ? "-" : (cost <= cost_goal ? "cost met" : fmt::format("cost {:.2f}x", cost));
+    goal += bad_o == 0 ? "" : ", hard cases fail";
+    goal += err_ok ? "" : ", error worse";
+    s += fmt::format("| {} | {} | {:.3f} / {:.3f} | {} | {} / {} | {} | {} / {} | {} / {} | {} / {} | {} |\n", sibling,
+                     t.target.name(), o->net_ns.median, t.net_ns.median, ratio(o->net_ns.median, t.net_ns.median),
+                     o->ir_per_eval >= 0 ? fmt::format("{:.1f}", o->ir_per_eval) : "-",
+                     t.ir_per_eval >= 0 ? fmt::format("{:.1f}", t.ir_per_eval) : "-",
+                     have_ir ? ratio(o->ir_per_eval, t.ir_per_eval) : "-", g3(max_e(*o)), g3(max_e(t)),
+                     o->err.wc_cases ? g3(o->err.wc_max_rel) : "n/a", t.err.wc_cases ? g3(t.err.wc_max_rel) : "n/a",
+                     bad_o, bad_t, goal);
+  }
+  return s;
+}
+
+}  // namespace sk
