@@ -45,7 +45,7 @@ float sk_ashikhmin_shirley_specular_frame(vec3 N, vec3 L, vec3 V, vec3 t1, vec3 
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
   vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors
-  vec3 H = sk_safe_normalize(h, N);                  // h != 0 here, maybe tiny
+  vec3 H = sk_half_normalize(h);                     // h != 0 here, maybe tiny
   float cos_h = min(dot(N, H), 1.0);                  // rounding above 1 cut
   // H.L = H.V = |L + V|/2 for unit L, V: the same number for both, so the value is
   // reciprocal in float too (dot(H, L) and dot(H, V) differ by (|L|^2 - |V|^2)/(2|L + V|)).

@@ -15,7 +15,7 @@
 
 float sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) {
   if (!(dot(N, L) > 0.0)) return 0.0;              // light below the horizon
-  vec3 H = sk_safe_normalize(sk_half_sum(L, V), vec3(0.0));  // zero at L = -V: N.H = 0 below
+  vec3 H = sk_half_normalize(sk_half_sum(L, V));  // zero at L = -V (N.V may be < 0): N.H = 0 below
   float x = dot(N, H);
   if (!(x > 0.0)) return 0.0;                       // outside the lobe (pow rule: also s = 0)
   vec3 e = H - N;

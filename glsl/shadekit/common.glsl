@@ -74,6 +74,14 @@ vec3 sk_half_sum(vec3 L, vec3 V) {
   return s - (0.25 * dot(d, s)) * d;  // 1 dot, 2 vec mad
 }
 
+// normalize(h) for the half vector's h = L + V (sk_half_sum) once N.L > 0 and N.V > 0, where
+// N.h = N.L + N.V > 0, so h != 0. Only a |h| below ~3e-19 (L = -V within a few float steps, both
+// grazing) would underflow dot(h, h): the floor 1e-37 then returns h scaled up but shorter than 1,
+// still along h, with no inf or NaN (h = 0 gives 0). That is the backscatter pole (docs/function-tests.md), where
+// no float evaluation resolves the value. sk_safe_normalize's division by the largest component
+// (3 abs, 2 max, 1 div more) bought nothing else here.
+vec3 sk_half_normalize(vec3 h) { return h * inversesqrt(max(dot(h, h), 1e-37)); }  // 1 dot, 1 rsq
+
 // The lobe rule of Phong and Blinn-Phong (the reference's clamped_pow): max(0, x)^s with
 // 0 whenever x <= 0 -- also at s = 0, which defines pow(0, 0) := 0 (the s -> 0+ limit of the
 // lobe, and what the fixed pipeline does); x a hair above 1 is cut to 1; s < 0 is raised to 0.
@@ -101,16 +109,33 @@ float sk_pow_1m(float d, float s) { return exp2(s * sk_log2_1m(clamp(d, 0.0, 1.0
 // log2(x) given x in (0, 1] and d = 1 - x, each as accurate as the caller has it: near the
 // peak (d <= 0.25) from d, elsewhere from x itself, where 1 - d would lose x's digits (at a
 // grazing N.H ~ 6e-17, d rounds to 1 and 1 - d to 0). x below FLT_MIN counts as FLT_MIN.
+// (A cut at d = 1/32 with a division-free Taylor series of log(1 - d) measured E up to 12.6 on
+// llvmpipe, from x's rounding at |R - V| = 1/4, and saved < 1 Ir: not taken.)
 float sk_log2_x_1m(float x, float d) {
   return d > 0.25 ? log2(max(x, 1.17549435e-38)) : sk_log2_1m(max(d, 0.0));
 }
 
-// k x^s for k >= 0, x = 1 - d in (0, 1], s >= 0, as one exp2: a product k * x^s would flush
-// x^s to 0 below FLT_MIN (s in the thousands) where k x^s is still a normal float.
-//   k x^s = exp2(s log2(x) + log2(k))        // 1 log2 (k), 1 exp2
-// k = 0 gives 0 (GLSL leaves log2(0) undefined).
+// k 2^t for k >= 0, t <= 0, with no separate underflow of 2^t: a lobe's 2^t (exponents in the
+// thousands, small roughness off the peak) flushes to 0 below t = -126 where k 2^t may still be a
+// normal float (k up to ~1e35 next to the horizon poles). There the product is formed as
+// 2^(t + 64) (k 2^-64): for t <= -32 the sum t + 64 is exact (Sterbenz for t >= -128; beyond,
+// t is a multiple of a power of two that 64 is too), so no digit of t is lost, and k 2^-64 stays
+// normal for k > 1e-6; with k <= 1e-6 and t < -126 the value is below FLT_MIN anyway. Below
+// t = -260 the value is under FLT_MIN for every finite k (< 2^128): 0, also for a k that overflowed.
+//   before: exp2(t + log2(k))    (1 log2 more, and log2(0) is undefined in GLSL)
+float sk_scaled_exp2(float t, float k) {
+  bool shift = t < -32.0 && k > 1e-6;
+  float v = exp2(t + (shift ? 64.0 : 0.0)) * (shift ? k * 5.42101086e-20 : k);  // 1 exp2; 2^-64 exact
+  return t > -260.0 ? v : 0.0;
+}
+
+// k exp(e) the same way (e <= 0): exp(e) is exp2(e / ln 2) on the GPU anyway.
+float sk_scaled_exp(float e, float k) { return sk_scaled_exp2(e * 1.44269504, k); }
+
+// k x^s for k >= 0, x = 1 - d in (0, 1], s >= 0 (sk_log2_x_1m), without the underflow of x^s
+// alone (s in the thousands) where k x^s is still a normal float.
 float sk_scaled_pow_x_1m(float k, float x, float d, float s) {
-  return k > 0.0 ? exp2(s * sk_log2_x_1m(x, d) + log2(k)) : 0.0;
+  return sk_scaled_exp2(s * sk_log2_x_1m(x, d), k);  // 1 exp2
 }
 
 // The lecture's tangent frame t1 = normalize(N x (1,0,0)), t2 = N x t1, made continuous at

@@ -38,7 +38,7 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
   vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors
-  vec3 H = sk_safe_normalize(h, N);                  // h != 0 here, maybe tiny
+  vec3 H = sk_half_normalize(h);                     // h != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
   float h_dot_v = 0.5 * length(h);                   // = H.V = H.L, symmetric in L and V
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
@@ -48,14 +48,10 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   vec3 t = cross(N, H);
   float e = -(dot(t, t) / c2) / r2;                   // -tan^2/r^2, tan^2 = |N x H|^2 / (N.H)^2
   float k = SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
-  // e > -87: exp(e) is a normal float and (N.H)^2 >= 1/88, so R = exp(e) / (r^2 (N.H)^4)
-  // neither underflows nor divides by 0.
-  if (e > -87.0) return k * (exp(e) / (r2 * c2 * c2));  // 1 exp, 1 div
-  // Beyond, exp(e) alone flushes to 0 (r ~ 0.01, off the peak) where the value may still be a
-  // normal float: the whole product as one exp2 (3 log2, 1 exp2); 0 once it is below FLT_MIN.
-  if (!(e > -180.0)) return 0.0;  // below FLT_MIN for any finite k (< 2^128), no inf - inf
-  if (!(k > 0.0)) return 0.0;     // F = 0 (F0 = 0 at H = V): log2(0) is undefined in GLSL
-  return exp2(e * 1.44269504 + log2(k) - log2(r2) - 2.0 * log2(c2));
+  // R = exp(e) / (r^2 (N.H)^4) as one scaled exp (common.glsl): exp(e) alone flushes to 0
+  // (r ~ 0.01, off the peak) where the value may still be a normal float.
+  //   before: e > -87 ? k exp(e) / (r^2 c^4) : exp2(e / ln 2 + log2(k) - log2(r^2) - 2 log2(c^2))
+  return sk_scaled_exp(e, k / (r2 * c2 * c2));  // 1 exp, 1 div
 }
 
 // Cook-Torrance in Walter et al. 2007's form ("Microfacet Models for Refraction through Rough

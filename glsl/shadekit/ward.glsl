@@ -25,21 +25,14 @@
 
 #include "common.glsl"
 
-// k exp(e) for k >= 0, e <= 0. e > -87: exp(e) is a normal float, the plain product. Beyond,
-// exp(e) alone flushes to 0 (small r, off the peak) where k exp(e) may still be a normal
-// float: one exp2 (1 log2 more). Below e = -180 the value is under FLT_MIN for every finite
-// k (< 2^128): 0, also for a k that overflowed (no inf - inf); k = 0 gives 0 (GLSL leaves
-// log2(0) undefined).
-float sk_ward_scaled_exp(float e, float k) {
-  if (e > -87.0) return k * exp(e);
-  return e > -180.0 && k > 0.0 ? exp2(e * 1.44269504 + log2(k)) : 0.0;
-}
+// k exp(e) for k >= 0, e <= 0 (sk_scaled_exp, common.glsl: no separate underflow of exp(e)).
+float sk_ward_scaled_exp(float e, float k) { return sk_scaled_exp(e, k); }
 
 float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(sk_half_sum(L, V), N);  // L + V != 0 here, maybe tiny
+  vec3 H = sk_half_normalize(sk_half_sum(L, V));     // L + V != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
   float c2 = c * c;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: exp(-inf) = 0, no inf/0
@@ -57,7 +50,7 @@ float sk_ward_fast(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(sk_half_sum(L, V), N);  // L + V != 0 here, maybe tiny
+  vec3 H = sk_half_normalize(sk_half_sum(L, V));     // L + V != 0 here, maybe tiny
   float c2 = min(dot(N, H), 1.0);
   c2 *= c2;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
@@ -76,7 +69,7 @@ float sk_ward_anisotropic(vec3 N, vec3 L, vec3 V, vec3 X, vec3 Y, float ax, floa
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_safe_normalize(sk_half_sum(L, V), N);  // L + V != 0 here, maybe tiny
+  vec3 H = sk_half_normalize(sk_half_sum(L, V));     // L + V != 0 here, maybe tiny
   float c = min(dot(N, H), 1.0);
   float c2 = c * c;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
