@@ -53,6 +53,10 @@ double max_e(const ImplResult& x) { return std::max(x.err.max_E, x.hard.has_E ? 
 
 std::string ratio(double a, double b) { return a >= 0 && b > 0 ? fmt::format("{:.2f}", a / b) : "-"; }
 
+// A ns/eval this small is within the timing noise of every backend here (the empty shader's
+// frame-to-frame spread): no ratio is read into it.
+constexpr double kNsNoise = 0.01;
+
 }  // namespace
 
 std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
@@ -65,8 +69,8 @@ std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
       "Each default function beside its naive twin (tests/bench/naive/sk_naive/twins.glsl: the same formula written "
       "plainly, no guards; never shipped), same inputs, same reference. Goal: cost at most {:.2f}x the twin's "
       "(callgrind Ir/eval where measured, deterministic; ns/eval always), with the same or better max E, wc max rel "
-      "and no NaN / Inf / negative value on the hard cases. ns ratios below ~0.5 ns/eval are mostly noise on "
-      "llvmpipe.\n\n", cost_goal);
+      "and no NaN / Inf / negative value on the hard cases. \"noise\": both below {:.2f} ns/eval, within the "
+      "timing noise; ns ratios are noisy on llvmpipe in general (its callgrind Ir are not).\n\n", cost_goal, kNsNoise);
   s += "| function | target | ns/eval ours / twin | ns ratio | Ir/eval ours / twin | Ir ratio | max E ours / twin | "
        "wc max rel ours / twin | hard NaN+Inf+neg ours / twin | goal |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : run.rows) {
@@ -78,15 +82,16 @@ std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
     if (!o) continue;
     const long long bad_o = o->hard.nan + o->hard.inf + o->hard.neg, bad_t = t.hard.nan + t.hard.inf + t.hard.neg;
     const bool have_ir = o->ir_per_eval >= 0 && t.ir_per_eval > 0;
-    const double cost = have_ir ? o->ir_per_eval / t.ir_per_eval
-                                : (t.net_ns.median > 0 ? o->net_ns.median / t.net_ns.median : NAN);
+    const bool ns_ok = std::max(o->net_ns.median, t.net_ns.median) >= kNsNoise && t.net_ns.median > 0;
+    const double cost = have_ir ? o->ir_per_eval / t.ir_per_eval : (ns_ok ? o->net_ns.median / t.net_ns.median : NAN);
     const bool err_ok = !(max_e(*o) > std::max(16.0, max_e(t))) &&
                         !(o->err.wc_cases && t.err.wc_cases && o->err.wc_max_rel > 1.5 * t.err.wc_max_rel + 1e-7);
     std::string goal = std::isnan(cost) ? "-" : (cost <= cost_goal ? "cost met" : fmt::format("cost {:.2f}x", cost));
     goal += bad_o == 0 ? "" : ", hard cases fail";
     goal += err_ok ? "" : ", error worse";
     s += fmt::format("| {} | {} | {:.3f} / {:.3f} | {} | {} / {} | {} | {} / {} | {} / {} | {} / {} | {} |\n", sibling,
-                     t.target.name(), o->net_ns.median, t.net_ns.median, ratio(o->net_ns.median, t.net_ns.median),
+                     t.target.name(), o->net_ns.median, t.net_ns.median,
+                     ns_ok ? ratio(o->net_ns.median, t.net_ns.median) : "noise",
                      o->ir_per_eval >= 0 ? fmt::format("{:.1f}", o->ir_per_eval) : "-",
                      t.ir_per_eval >= 0 ? fmt::format("{:.1f}", t.ir_per_eval) : "-",
                      have_ir ? ratio(o->ir_per_eval, t.ir_per_eval) : "-", g3(max_e(*o)), g3(max_e(t)),
