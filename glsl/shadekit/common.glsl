@@ -90,16 +90,20 @@ float sk_clamped_pow(float x, float s) {
   return pow(min(x, 1.0), max(s, 0.0));
 }
 
-// log2(1 - d) for d in [0, 1), accurate when d is small and known to full relative precision
+// log2(1 - d) for d in [0, 0.25], accurate when d is small and known to full relative precision
 // (GLSL has no log1p: log2(1.0 - d) would lose d's low digits in the rounding of 1 - d).
-// Series of 2 atanh(z), z = d / (2 - d) <= 1/7 for d <= 0.25 (truncation < 2e-10 relative);
-// above 0.25, 1 - d is exact enough and log2 is used directly.
-float sk_log2_1m(float d) {
-  if (d > 0.25) return log2(max(1.0 - d, 1e-30));  // 1e-30: log2(0) = -inf, then 0 * -inf
+// Series of 2 atanh(z), z = d / (2 - d) <= 1/7 (truncation < 2e-10 relative).
+float sk_log2_1m_series(float d) {
   float z = d / (2.0 - d);
   float z2 = z * z;
   float p = 1.0 + z2 * (1.0 / 3.0 + z2 * (1.0 / 5.0 + z2 * (1.0 / 7.0 + z2 * (1.0 / 9.0 + z2 * (1.0 / 11.0)))));
-  return -2.0 * 1.44269504088896 * z * p;  // log2(1 - d) = -2 atanh(z) / ln 2
+  return -2.0 * 1.44269504088896 * z * p;  // log2(1 - d) = -2 atanh(z) / ln 2; 1 div, 7 mad
+}
+
+// log2(1 - d) for d in [0, 1): the series up to 0.25; above, 1 - d is exact enough and log2 is
+// used directly (1e-30: log2(0) = -inf, then 0 * -inf).
+float sk_log2_1m(float d) {
+  return d > 0.25 ? log2(max(1.0 - d, 1e-30)) : sk_log2_1m_series(d);
 }
 
 // x^s for x = 1 - d in (0, 1], s >= 0, given d = 1 - x accurately (a lobe near its peak,
@@ -110,22 +114,27 @@ float sk_pow_1m(float d, float s) { return exp2(s * sk_log2_1m(clamp(d, 0.0, 1.0
 // peak (d <= 0.25) from d, elsewhere from x itself, where 1 - d would lose x's digits (at a
 // grazing N.H ~ 6e-17, d rounds to 1 and 1 - d to 0). x below FLT_MIN counts as FLT_MIN.
 // (A cut at d = 1/32 with a division-free Taylor series of log(1 - d) measured E up to 12.6 on
-// llvmpipe, from x's rounding at |R - V| = 1/4, and saved < 1 Ir: not taken.)
+// llvmpipe, from x's rounding at |R - V| = 1/4: not taken.)
+// Not through sk_log2_1m: its own d > 0.25 test is dead here, but a GPU that evaluates both
+// sides of a select would pay its log2 as well (llvmpipe: sk_phong 21.0 -> 14.5 Ir/eval).
 float sk_log2_x_1m(float x, float d) {
-  return d > 0.25 ? log2(max(x, 1.17549435e-38)) : sk_log2_1m(max(d, 0.0));
+  return d > 0.25 ? log2(max(x, 1.17549435e-38)) : sk_log2_1m_series(max(d, 0.0));
 }
 
 // k 2^t for k >= 0, t <= 0, with no separate underflow of 2^t: a lobe's 2^t (exponents in the
 // thousands, small roughness off the peak) flushes to 0 below t = -126 where k 2^t may still be a
-// normal float (k up to ~1e35 next to the horizon poles). There the product is formed as
-// 2^(t + 64) (k 2^-64): for t <= -32 the sum t + 64 is exact (Sterbenz for t >= -128; beyond,
-// t is a multiple of a power of two that 64 is too), so no digit of t is lost, and k 2^-64 stays
-// normal for k > 1e-6; with k <= 1e-6 and t < -126 the value is below FLT_MIN anyway. Below
-// t = -260 the value is under FLT_MIN for every finite k (< 2^128): 0, also for a k that overflowed.
-//   before: exp2(t + log2(k))    (1 log2 more, and log2(0) is undefined in GLSL)
+// normal float (k up to ~1e35 next to the horizon poles). As (k a) a with a = 2^(t/2) <= 1:
+// whenever the value k a^2 is a normal float, so is k a (>= k a^2), and so is a (= sqrt(value/k)
+// >= 2^-126 for k < 2^126), so nothing flushes early; the price is about one ulp more of relative
+// error than k exp2(t) (a is rounded, then squared).
+// Below t = -260 the value is under FLT_MIN for every finite k (< 2^128): 0, also for a k that
+// overflowed (no 0 * inf).
+//   before: exp2(t + log2(k))                      (1 log2 more; log2(0) undefined in GLSL)
+//   tried:  exp2(t + c) (k 2^-c), c = 64 when t < -32, an exact shift: 8-9 Ir/eval more than this
+//           on llvmpipe (sk_ward 24.0 against 16.0)
 float sk_scaled_exp2(float t, float k) {
-  bool shift = t < -32.0 && k > 1e-6;
-  float v = exp2(t + (shift ? 64.0 : 0.0)) * (shift ? k * 5.42101086e-20 : k);  // 1 exp2; 2^-64 exact
+  float a = exp2(0.5 * t);  // 1 exp2, 3 mul
+  float v = (k * a) * a;
   return t > -260.0 ? v : 0.0;
 }
 
