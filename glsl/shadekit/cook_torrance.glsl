@@ -37,16 +37,18 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors
-  vec3 H = sk_half_normalize(h);                     // h != 0 here, maybe tiny
-  float c = min(dot(N, H), 1.0);
-  float h_dot_v = 0.5 * length(h);                   // = H.V = H.L, symmetric in L and V
+  vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors, not normalized:
+  float len = length(h);                              // H = h / |h| enters only through ratios
+  float hn = dot(N, h);                               // = N.L + N.V > 0 here
+  float hn2 = hn * hn;
+  if (!(hn2 > 0.0)) return 0.0;                       // |h| ~ 0 (L = -V, grazing): R's limit 0
+  float c = min(hn / len, 1.0);                       // N.H
+  float h_dot_v = 0.5 * len;                          // = H.V = H.L, symmetric in L and V
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
   float r2 = r * r;
   float c2 = c * c;
-  if (!(c2 > 0.0)) return 0.0;                        // N.H underflowed: the limit of R is 0
-  vec3 t = cross(N, H);
-  float e = -(dot(t, t) / c2) / r2;                   // -tan^2/r^2, tan^2 = |N x H|^2 / (N.H)^2
+  vec3 t = cross(N, h);
+  float e = -(dot(t, t) / hn2) / r2;                  // -tan^2/r^2, tan^2 = |N x h|^2 / (N.h)^2
   float k = SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
   // R = exp(e) / (r^2 (N.H)^4) as one scaled exp (common.glsl): exp(e) alone flushes to 0
   // (r ~ 0.01, off the peak) where the value may still be a normal float.

@@ -6,8 +6,9 @@
 //   alpha = angle between N and H,  tan^2(alpha) = (1 - (N.H)^2)/(N.H)^2 (no trig call).
 // The lecture puts only M_s in front; the package multiplies by M_s rho_s like every model.
 // Functions:
-//   sk_ward(N, L, V, roughness)                   tan^2 = |N x H|^2/(N.H)^2 (well conditioned)
-//   sk_ward_fast(N, L, V, roughness)              tan^2 = d(2 - d)/c^2, d = |H - N|^2/2, one inversesqrt
+//   sk_ward(N, L, V, roughness)                   tan^2 = |N x h|^2/(N.h)^2, h = L + V unnormalized
+//                                                 (a ratio: no normalize; well conditioned)
+//   sk_ward_fast(N, L, V, roughness)              the same on the plain sum (no sk_half_sum), one inversesqrt
 //   sk_ward_anisotropic(N, L, V, X, Y, ax, ay)    X, Y unit tangents of ax, ay
 // N, L, V unit; r, ax, ay in [0, 1]. The other form exp(-2((H.X/ax)^2+(H.Y/ay)^2)/(1 + H.N))
 // seen in GLSL libraries is a different function and is not used.
@@ -32,36 +33,36 @@ float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_half_normalize(sk_half_sum(L, V));     // L + V != 0 here, maybe tiny
-  float c = min(dot(N, H), 1.0);
-  float c2 = c * c;
-  if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: exp(-inf) = 0, no inf/0
-  vec3 t = cross(N, H);
-  float tan2 = dot(t, t) / c2;                        // = (1 - c^2)/c^2, no cancellation
+  vec3 h = sk_half_sum(L, V);                        // L + V, unnormalized: tan^2 is a ratio
+  float hn = dot(N, h);
+  float hn2 = hn * hn;
+  if (!(hn2 > 0.0)) return 0.0;                       // N.h -> 0: exp(-inf) = 0, no inf/0
+  vec3 t = cross(N, h);
+  float tan2 = dot(t, t) / hn2;                       // = (1 - c^2)/c^2, no cancellation
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
   float r2 = r * r;
   return sk_ward_scaled_exp(-tan2 / r2, sqrt(cos_l) / (sqrt(cos_v) * (4.0 * SK_PI * r2)));
 }
 
-// The cheaper form: tan^2 without a cross product and cos_l / sqrt(cos_l cos_v) as one
-// inversesqrt. Same guards; the product cos_l cos_v is floored at 1e-37 (it underflows to 0
-// for cosines below ~1e-19, then inversesqrt(0) = inf).
+// The cheaper form: sk_ward on the plain sum h = L + V (no sk_half_sum correction) and
+// cos_l / sqrt(cos_l cos_v) as one inversesqrt. Near backscatter (L ~ -V, both grazing) the
+// plain sum's direction carries the float rounding of the inputs' lengths (docs/function-tests.md,
+// "Backscatter"), elsewhere the two agree to rounding. The product cos_l cos_v is floored at 1e-37
+// (it underflows to 0 for cosines below ~1e-19, then inversesqrt(0) = inf).
+// (Until the exact form dropped its normalize, this form took tan^2 = d (2 - d)/c^2 from
+// d = |H - N|^2/2 without a cross product; that became the slower one: 16.1 against 13.6 Ir/eval.)
 float sk_ward_fast(vec3 N, vec3 L, vec3 V, float roughness) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_half_normalize(sk_half_sum(L, V));     // L + V != 0 here, maybe tiny
-  float c2 = min(dot(N, H), 1.0);
-  c2 *= c2;
-  if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
+  vec3 h = L + V;                                     // unnormalized: tan^2 is a ratio
+  float hn = dot(N, h);
+  float hn2 = hn * hn;
+  if (!(hn2 > 0.0)) return 0.0;                       // N.h -> 0: the limit 0
+  vec3 t = cross(N, h);
+  float tan2 = dot(t, t) / hn2;
   float r = max(roughness, SK_MIN_ROUGHNESS);
   float r2 = r * r;
-  // textbook: tan^2 = (1 - c^2)/c^2, but 1 - c^2 cancels near the peak and 1/r^2 (1e6 at
-  // r = 1e-3) amplifies what is lost (E 1.6e3 at r = 0.01). With e = H - N and
-  // d = |e|^2/2 = 1 - c (as Blinn-Phong's): 1 - c^2 = d (2 - d), no cancellation.
-  vec3 e = H - N;
-  float d = 0.5 * dot(e, e);                          // 1 dot, 3 sub
-  float tan2 = d * (2.0 - d) / c2;
   return sk_ward_scaled_exp(-tan2 / r2, cos_l * inversesqrt(max(cos_l * cos_v, 1e-37)) / (4.0 * SK_PI * r2));
 }
 
@@ -69,14 +70,14 @@ float sk_ward_anisotropic(vec3 N, vec3 L, vec3 V, vec3 X, vec3 Y, float ax, floa
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 H = sk_half_normalize(sk_half_sum(L, V));     // L + V != 0 here, maybe tiny
-  float c = min(dot(N, H), 1.0);
-  float c2 = c * c;
+  vec3 h = sk_half_sum(L, V);                        // L + V, unnormalized: the exponent is a ratio
+  float hn = dot(N, h);
+  float c2 = hn * hn;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
   float rx = max(ax, SK_MIN_ROUGHNESS);               // a = 0 is a Dirac delta
   float ry = max(ay, SK_MIN_ROUGHNESS);
-  float hx = dot(H, X) / rx;
-  float hy = dot(H, Y) / ry;
+  float hx = dot(h, X) / rx;
+  float hy = dot(h, Y) / ry;
   return sk_ward_scaled_exp(-(hx * hx + hy * hy) / c2, sqrt(cos_l) / (sqrt(cos_v) * (4.0 * SK_PI * rx * ry)));
 }
 
