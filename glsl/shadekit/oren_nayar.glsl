@@ -10,7 +10,8 @@
 //   sk_oren_nayar              notes form: gamma = (V - N(V.N)).(L - N(L.N)) (unnormalized)
 //   sk_oren_nayar_paper        paper form: gamma = cos(delta phi) (normalized projections)
 //   sk_oren_nayar_qualitative  max(0,N.L) (A + B max(0, cos dphi) sin(alpha) tan(beta))
-//   sk_oren_nayar_fast         the same as sk_oren_nayar (no trigonometric calls in either)
+//   sk_oren_nayar_fast         retired: the same as sk_oren_nayar (no trigonometric calls in
+//                              either), kept as a name for the programs and scenes that select it
 // Hard cases (as the reference, tools/reference/oren_nayar.h):
 // - N.L <= 0 -> 0. r = 0 -> max(0, N.L) exactly (C2 = C3 = 0, C1 = 1).
 // - Angles as atan(|N x X|, N.X): accurate near 0, where acos(1 - e) loses half its digits,

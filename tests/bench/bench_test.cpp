@@ -9,6 +9,7 @@
 
 #include "bench/bench_report.h"
 #include "bench/model_bench.h"
+#include "bench/naive_twins.h"
 #include "bench/peers.h"
 #include "bench/svg_plot.h"
 #include "bench/uber_bench.h"
@@ -76,13 +77,64 @@ TEST(bench_discovery, finds_every_model_and_variant) {
   std::vector<std::string> names;
   for (const auto& b : impls) names.push_back(b.fn.name);
   for (const char* want : {"sk_lambert", "sk_phong", "sk_blinn_phong", "sk_toon", "sk_schlick", "sk_schlick_pow",
-                           "sk_oren_nayar", "sk_oren_nayar_paper", "sk_oren_nayar_qualitative", "sk_oren_nayar_fast",
+                           "sk_oren_nayar", "sk_oren_nayar_paper", "sk_oren_nayar_qualitative",
                            "sk_ashikhmin_shirley_diffuse", "sk_ashikhmin_shirley_specular", "sk_ward", "sk_ward_fast",
                            "sk_ward_anisotropic", "sk_cook_torrance", "sk_fresnel_dielectric", "sk_phong_normalized",
                            "sk_blinn_phong_normalized", "sk_blinn_phong_normalized_approx", "sk_cook_torrance_walter",
                            "sk_ward_normalized"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   EXPECT_EQ(names.front(), "sk_lambert");
+  // Retired: the same function as sk_oren_nayar since both take the polynomial angles.
+  EXPECT_EQ(std::find(names.begin(), names.end(), "sk_oren_nayar_fast"), names.end());
+}
+
+TEST(bench_naive, every_default_model_has_a_twin_with_its_tests_and_reference) {
+  ModelBenchOptions o = tiny();
+  o.include_dirs.push_back(kSrc / kNaiveDir);
+  std::vector<Diagnostic> d;
+  std::vector<BenchImpl> ours = discover_shadekit(o, &d);
+  std::vector<BenchImpl> twins = make_naive_impls(ours, o, &d);
+  std::vector<std::string> names;
+  for (const auto& t : twins) {
+    names.push_back(t.fn.name);
+    EXPECT_EQ(t.family, "naive");
+    EXPECT_EQ(t.oracle, "reference of " + twin_sibling(t.fn.name));
+    EXPECT_TRUE(static_cast<bool>(t.ref)) << t.fn.name;
+    EXPECT_GT(t.regular.count, 0) << t.fn.name;
+  }
+  for (const char* want : {"naive_lambert", "naive_toon", "naive_phong", "naive_blinn_phong", "naive_oren_nayar",
+                           "naive_ashikhmin_shirley_diffuse", "naive_ashikhmin_shirley_specular", "naive_ward",
+                           "naive_ward_anisotropic", "naive_cook_torrance", "naive_schlick"})
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  EXPECT_EQ(twin_sibling("naive_ward_anisotropic"), "sk_ward_anisotropic");
+  EXPECT_EQ(twin_sibling("sk_ward"), "");
+}
+
+// The twin and its sibling on the same inputs: the twin is unguarded, so the hard cases show
+// NaN or Inf where the default function shows none, and the comparison table has their row.
+TEST(bench_naive, the_twin_fails_hard_cases_the_default_passes) {
+  ModelBenchOptions o = tiny();
+  o.include_dirs.push_back(kSrc / kNaiveDir);
+  o.only = {"sk_ward", "naive_ward"};
+  std::vector<Diagnostic> d;
+  std::vector<BenchImpl> impls, chosen;
+  impls = discover_shadekit(o, &d);
+  std::vector<BenchImpl> twins = make_naive_impls(impls, o, &d);
+  impls.insert(impls.end(), twins.begin(), twins.end());
+  for (auto& b : impls)
+    if (selected(b, o.only)) chosen.push_back(b);
+  ASSERT_EQ(chosen.size(), 2u);
+  ModelBenchRun run = run_model_bench(chosen, o);
+  if (!run.context_error.empty()) GTEST_SKIP() << run.context_error;
+  ASSERT_EQ(run.rows.size(), 2u);
+  const ImplResult& ours = run.rows[0].impl->family == "shadekit" ? run.rows[0] : run.rows[1];
+  const ImplResult& twin = run.rows[0].impl->family == "naive" ? run.rows[0] : run.rows[1];
+  ASSERT_TRUE(ours.ok && twin.ok) << ours.error << twin.error;
+  EXPECT_EQ(ours.hard.nan + ours.hard.inf + ours.hard.neg, 0);
+  EXPECT_GT(twin.hard.nan + twin.hard.inf, 0);  // measured: 144 of 384 on llvmpipe
+  EXPECT_LE(std::max(ours.err.max_E, ours.hard.max_E), 16.0);
+  std::string md = naive_markdown(run, 1.10);
+  EXPECT_NE(md.find("| sk_ward | 450 |"), std::string::npos) << md;
 }
 
 TEST(bench_timing, finite_positive_numbers_for_a_tiny_size) {

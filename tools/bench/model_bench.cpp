@@ -63,7 +63,6 @@ bool generate_stage(const std::string& display, Stage stage, const std::string& 
 const std::vector<std::pair<std::string, std::string>>& variant_oracles() {
   static const std::vector<std::pair<std::string, std::string>> t = {
       {"sk_schlick_pow", "sk_schlick"},
-      {"sk_oren_nayar_fast", "sk_oren_nayar"},
       {"sk_ward_fast", "sk_ward"},
   };
   return t;

@@ -124,9 +124,14 @@ int run_models(const ModelsArgs& a) {
     } else {
       std::vector<std::string> fns = a.callgrind_functions;
       if (fns.empty()) {  // the fast variants, and every default function with a naive twin and the twin
-        fns = {"sk_lambert", "sk_oren_nayar_fast", "sk_ward_fast"};
-        for (const auto& b : chosen)
+        fns = {"sk_lambert", "sk_ward_fast"};
+        for (const auto& b : chosen) {
           if (b.family == "naive") fns.insert(fns.end(), {b.fn.name, twin_sibling(b.fn.name)});
+          // the peers of the models whose goal is the fastest peer's cost (Lambert, Phong, Blinn-Phong)
+          if ((b.family == "stackgl" || b.family == "lygia") &&
+              (b.ours_name == "sk_lambert" || b.ours_name == "sk_phong" || b.ours_name == "sk_blinn_phong"))
+            fns.push_back(b.label);
+        }
       }
       fs::path dir = fs::temp_directory_path() / fmt::format("shadekit-callgrind-{}", static_cast<long>(::getpid()));
       fs::create_directories(dir);
