@@ -1,6 +1,7 @@
 // bench*: the SVG writer, peer adapters (when the peer cache exists), timing on a tiny size,
 // the uber/specialized comparison. No timing thresholds.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "bench/model_bench.h"
 #include "bench/naive_twins.h"
 #include "bench/peers.h"
+#include "bench/svg_panels.h"
 #include "bench/svg_plot.h"
 #include "bench/uber_bench.h"
 
@@ -69,6 +71,46 @@ TEST(bench_svg, one_point_per_row_and_well_formed) {
   EXPECT_EQ(n, static_cast<long>(pts.size()));
   EXPECT_NE(svg.find("a &lt;b&gt; &amp; &quot;c&quot;"), std::string::npos);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
+}
+
+TEST(bench_panels, labels_never_overlap_each_other_or_the_points) {
+  // Ten points at nearly the same place (as a model's implementations often are) and two off scale.
+  Panel a{"Ward", {}}, b{"Phong", {{"p", 1.0, 1e-4, "shadekit"}, {"q", 1.0, 1e-4, "lygia"}}};
+  for (int i = 0; i < 10; ++i) a.points.push_back({fmt::format("impl {}", i), 1.0 + 1e-3 * i, 1e-5 * (1 + 1e-3 * i), "shadekit"});
+  a.points.push_back({"another model", 2.0, 3e5, "lygia"});
+  a.points.push_back({"nan", 2.0, NAN, "naive"});
+  std::string svg = svg_panels({a, b}, PanelSpec{});
+  std::string why;
+  ASSERT_TRUE(well_formed(svg, &why)) << why;
+  std::regex label("<text class=\"label\" x=\"([0-9.]+)\" y=\"([0-9.]+)\"");
+  std::regex point("<circle class=\"point\" cx=\"([0-9.]+)\" cy=\"([0-9.]+)\"");
+  std::vector<std::pair<double, double>> ls, ps;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label); it != std::sregex_iterator(); ++it)
+    ls.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), point); it != std::sregex_iterator(); ++it)
+    ps.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+  ASSERT_EQ(ls.size(), 14u);
+  ASSERT_EQ(ps.size(), 14u);
+  for (std::size_t i = 0; i < ls.size(); ++i) {
+    for (std::size_t j = i + 1; j < ls.size(); ++j) {
+      if (std::fabs(ls[i].first - ls[j].first) < 1.0) {  // the same column
+        EXPECT_GE(std::fabs(ls[i].second - ls[j].second), 10.0) << i << " " << j;
+      }
+    }
+  }
+  // Every label starts right of every point of its panel (the column beside the plot area).
+  for (std::size_t i = 0; i < 12; ++i) {
+    for (std::size_t j = 0; j < 12; ++j) EXPECT_GT(ls[i].first, ps[j].first + 3.0);
+  }
+  EXPECT_NE(svg.find("another model (off: 3e+05)"), std::string::npos);
+  EXPECT_NE(svg.find("nan (inf/nan)"), std::string::npos);
+  std::vector<double> at = spread_labels({100, 100, 100, 300}, 50, 310, 11);
+  EXPECT_DOUBLE_EQ(at[0], 100);
+  EXPECT_DOUBLE_EQ(at[1], 111);
+  EXPECT_DOUBLE_EQ(at[3], 300);
+  at = spread_labels({300, 305, 309}, 50, 310, 11);  // pushed up from the bottom
+  EXPECT_DOUBLE_EQ(at[2], 310);
+  EXPECT_DOUBLE_EQ(at[1], 299);
 }
 
 TEST(bench_discovery, finds_every_model_and_variant) {

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "bench/naive_twins.h"
+#include "bench/svg_panels.h"
 #include "bench/svg_plot.h"
 
 namespace sk {
@@ -19,6 +21,11 @@ std::string ns(double v) { return fmt::format("{:.3f}", v); }
 std::string max_e(const ImplResult& x) {
   if (!x.err.has_E) return "n/a";
   return g3(std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0));
+}
+std::string fs_stem(const std::string& module) {
+  std::size_t slash = module.rfind('/'), dot = module.rfind('.');
+  std::size_t b = slash == std::string::npos ? 0 : slash + 1;
+  return module.substr(b, dot == std::string::npos || dot < b ? std::string::npos : dot - b);
 }
 bool is_peer(const ImplResult& x) { return x.impl->family != "shadekit" && x.impl->family != "naive"; }
 std::string wc(const ErrorStats& e, bool p99) { return e.wc_cases ? g3(p99 ? e.wc_p99_rel : e.wc_max_rel) : "n/a"; }
@@ -198,19 +205,44 @@ std::string report_csv(const BenchReport& r) {
 }
 
 std::string report_svg(const BenchReport& r) {
-  std::vector<PlotPoint> pts;
-  std::string target;
+  std::string target;  // 450 when benched, else the first
+  for (const auto& x : r.models->rows)
+    if (x.ok && (target.empty() || x.target.name() == "450")) target = x.target.name();
+  // Panel of a row: the module of its shadekit function (a twin's sibling, a peer's model of the
+  // same name); peers without a model of ours (a D term alone) have no panel.
+  std::map<std::string, std::string> module_of;
+  for (const auto& x : r.models->rows)
+    if (x.impl->family == "shadekit") module_of[x.impl->fn.name] = fs_stem(x.impl->module);
+  static const std::map<std::string, std::string> names = {
+      {"lambert", "Lambert"}, {"toon", "toon"}, {"phong", "Phong"}, {"blinn_phong", "Blinn-Phong"},
+      {"oren_nayar", "Oren-Nayar"}, {"ashikhmin_shirley", "Ashikhmin-Shirley"}, {"ward", "Ward"},
+      {"cook_torrance", "Cook-Torrance"}, {"fresnel", "Fresnel"}};
+  std::vector<Panel> panels;
+  std::map<std::string, std::size_t> index;
+  auto wc_or_max = [](const ErrorStats& e) { return e.wc_cases ? e.wc_max_rel : e.max_rel; };
   for (const auto& x : r.models->rows) {
-    if (!x.ok) continue;
-    if (target.empty()) target = x.target.name();
-    if (x.target.name() != target) continue;  // one target: the first
-    pts.push_back({x.impl->label, x.net_ns.median, x.err.wc_cases ? x.err.wc_max_rel : x.err.max_rel, x.impl->family});
+    if (!x.ok || x.target.name() != target) continue;
+    const std::string& f = x.impl->family;
+    std::string model = f == "shadekit" ? x.impl->fn.name : (f == "naive" ? twin_sibling(x.impl->fn.name) : x.impl->ours_name);
+    auto m = module_of.find(model);
+    if (m == module_of.end()) continue;
+    const bool peer = f != "shadekit" && f != "naive";
+    if (!index.count(m->second)) {
+      index[m->second] = panels.size();
+      auto n = names.find(m->second);
+      panels.push_back({n == names.end() ? m->second : n->second, {}});
+    }
+    std::string label = x.impl->label + (f == "naive" ? " (twin)" : "");
+    panels[index[m->second]].points.push_back(
+        {label, x.net_ns.median, peer ? wc_or_max(x.err_ours) : wc_or_max(x.err), f});
   }
-  PlotSpec sp;
-  sp.title = fmt::format("speed vs error, target {} ({}), {}", target, r.backend, r.models->renderer);
-  sp.x_label = "ns per evaluation per pixel (empty shader subtracted), log";
-  sp.y_label = "max relative error against its reference, well-conditioned cases (N.L, N.V >= 0.05), log";
-  return svg_scatter(pts, sp);
+  PanelSpec sp;
+  sp.title = fmt::format("Cost against error, target {} ({}), {}", target, r.backend, r.models->renderer);
+  sp.note = "Error against the double reference of the model the implementation stands for (a peer: our model of its "
+            "name; its error against its own formula is in the tables). Axes shared by every panel; off: a relative error above 1.";
+  sp.x_label = "ns per evaluation per pixel (empty shader subtracted; cost ~0: at or below the timing noise, drawn at the left edge), log";
+  sp.y_label = "max relative error, well-conditioned cases (N.L, N.V >= 0.05; all cases where there is no N.L), log";
+  return svg_panels(panels, sp);
 }
 
 }  // namespace sk

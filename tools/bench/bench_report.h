@@ -21,6 +21,6 @@ struct BenchReport {
 std::string report_markdown(const BenchReport& r, bool readme);
 std::string report_json(const BenchReport& r);
 std::string report_csv(const BenchReport& r);
-std::string report_svg(const BenchReport& r);  // x = ns per evaluation, y = max rel error
+std::string report_svg(const BenchReport& r);  // small multiples: a panel per model, ns/eval against error
 
 }  // namespace sk
