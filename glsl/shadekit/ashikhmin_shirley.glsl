@@ -26,6 +26,7 @@
 
 #include "common.glsl"
 #include "fresnel.glsl"
+#include "geometry.glsl"
 
 // 1 - (1 - c/2)^5 for c clamped to [0, 1], factored: (1 - m)(1 + m + m^2 + m^3 + m^4).
 float sk_as_diffuse_falloff(float c) {
@@ -34,22 +35,26 @@ float sk_as_diffuse_falloff(float c) {
   return h * (1.0 + m * (1.0 + m * (1.0 + m * (1.0 + m))));
 }
 
-float sk_ashikhmin_shirley_diffuse(vec3 N, vec3 L, vec3 V, float F0) {
-  return 28.0 / (23.0 * SK_PI) * (1.0 - sk_saturate(F0)) * sk_as_diffuse_falloff(dot(N, L)) *
-         sk_as_diffuse_falloff(dot(N, V));
+float sk_ashikhmin_shirley_diffuse_g(sk_geometry g, float F0) {
+  return 28.0 / (23.0 * SK_PI) * (1.0 - sk_saturate(F0)) * sk_as_diffuse_falloff(g.nl) *
+         sk_as_diffuse_falloff(g.nv);
 }
 
-float sk_ashikhmin_shirley_specular_frame(vec3 N, vec3 L, vec3 V, vec3 t1, vec3 t2, float nu,
-                                          float nv, float F0) {
-  float cos_l = dot(N, L);
-  float cos_v = dot(N, V);
+float sk_ashikhmin_shirley_diffuse(vec3 N, vec3 L, vec3 V, float F0) {
+  return sk_ashikhmin_shirley_diffuse_g(sk_make_geometry(N, L, V), F0);
+}
+
+// On the shared geometry, with the caller's frame (t1, t2, N).
+float sk_ashikhmin_shirley_specular_frame_g(sk_geometry g, vec3 t1, vec3 t2, float nu, float nv,
+                                            float F0) {
+  float cos_l = g.nl;
+  float cos_v = g.nv;
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors
-  vec3 H = sk_half_normalize(h);                     // h != 0 here, maybe tiny
-  float cos_h = min(dot(N, H), 1.0);                  // rounding above 1 cut
+  vec3 H = sk_half_normalize(g.h);                   // h != 0 here, maybe tiny
+  float cos_h = min(dot(g.N, H), 1.0);                // rounding above 1 cut
   // H.L = H.V = |L + V|/2 for unit L, V: the same number for both, so the value is
   // reciprocal in float too (dot(H, L) and dot(H, V) differ by (|L|^2 - |V|^2)/(2|L + V|)).
-  float h_dot_l = 0.5 * length(h);
+  float h_dot_l = 0.5 * g.h_len;
   float eu = max(nu, 0.0);
   float ev = max(nv, 0.0);
   float a = dot(H, t1);
@@ -65,10 +70,19 @@ float sk_ashikhmin_shirley_specular_frame(vec3 N, vec3 L, vec3 V, vec3 t1, vec3 
   return sk_scaled_pow_x_1m(k, cos_h, tangential / (1.0 + max(cos_h, 0.0)), E);
 }
 
-float sk_ashikhmin_shirley_specular(vec3 N, vec3 L, vec3 V, float nu, float nv, float F0) {
+float sk_ashikhmin_shirley_specular_frame(vec3 N, vec3 L, vec3 V, vec3 t1, vec3 t2, float nu,
+                                          float nv, float F0) {
+  return sk_ashikhmin_shirley_specular_frame_g(sk_make_geometry(N, L, V), t1, t2, nu, nv, F0);
+}
+
+float sk_ashikhmin_shirley_specular_g(sk_geometry g, float nu, float nv, float F0) {
   vec3 t1, t2;
-  sk_tangent_frame(N, t1, t2);
-  return sk_ashikhmin_shirley_specular_frame(N, L, V, t1, t2, nu, nv, F0);
+  sk_tangent_frame(g.N, t1, t2);
+  return sk_ashikhmin_shirley_specular_frame_g(g, t1, t2, nu, nv, F0);
+}
+
+float sk_ashikhmin_shirley_specular(vec3 N, vec3 L, vec3 V, float nu, float nv, float F0) {
+  return sk_ashikhmin_shirley_specular_g(sk_make_geometry(N, L, V), nu, nv, F0);
 }
 
 #endif  // SK_ASHIKHMIN_SHIRLEY_GLSL

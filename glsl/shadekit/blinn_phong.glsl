@@ -12,15 +12,20 @@
 #define SK_BLINN_PHONG_GLSL
 
 #include "common.glsl"
+#include "geometry.glsl"
 
-float sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) {
-  if (!(dot(N, L) > 0.0)) return 0.0;              // light below the horizon
-  vec3 H = sk_half_normalize(sk_half_sum(L, V));  // zero at L = -V (N.V may be < 0): N.H = 0 below
-  float x = dot(N, H);
+float sk_blinn_phong_g(sk_geometry g, float shininess) {
+  if (!(g.nl > 0.0)) return 0.0;                    // light below the horizon
+  vec3 H = sk_half_normalize(g.h);                  // zero at L = -V (N.V may be < 0): N.H = 0 below
+  float x = dot(g.N, H);
   if (!(x > 0.0)) return 0.0;                       // outside the lobe (pow rule: also s = 0)
-  vec3 e = H - N;
+  vec3 e = H - g.N;
   // x^s from d = 1 - N.H without cancellation near the peak, from x itself elsewhere
   return exp2(max(shininess, 0.0) * sk_log2_x_1m(x, 0.5 * dot(e, e)));
+}
+
+float sk_blinn_phong(vec3 N, vec3 L, vec3 V, float shininess) {
+  return sk_blinn_phong_g(sk_make_geometry(N, L, V), shininess);
 }
 
 // Energy-normalized Blinn-Phong: f_r = k(s) max(0, N.H)^s, returning f_r (N.L) (the

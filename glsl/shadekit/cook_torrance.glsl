@@ -22,6 +22,7 @@
 
 #include "common.glsl"
 #include "fresnel.glsl"
+#include "geometry.glsl"
 
 // G/(N.V) for N.L > 0, N.V > 0 (the reference's cook_torrance_g_over_nv).
 float sk_cook_torrance_g_over_nv(float cos_h, float cos_l, float cos_v, float h_dot_v) {
@@ -33,13 +34,13 @@ float sk_cook_torrance_g_over_nv(float cos_h, float cos_l, float cos_v, float h_
   return 1.0 / max(cos_v, SK_MIN_DENOMINATOR);           // G = 1
 }
 
-float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
-  float cos_l = dot(N, L);
-  float cos_v = dot(N, V);
+float sk_cook_torrance_g(sk_geometry g, float roughness, float F0) {
+  float cos_l = g.nl;
+  float cos_v = g.nv;
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 h = sk_half_sum(L, V);                        // L + V of the unit vectors, not normalized:
-  float len = length(h);                              // H = h / |h| enters only through ratios
-  float hn = dot(N, h);                               // = N.L + N.V > 0 here
+  // h = L + V of the unit vectors, not normalized: H = h / |h| enters only through ratios
+  float len = g.h_len;
+  float hn = g.hn;                                    // = N.L + N.V > 0 here
   float hn2 = hn * hn;
   if (!(hn2 > 0.0)) return 0.0;                       // |h| ~ 0 (L = -V, grazing): R's limit 0
   float c = min(hn / len, 1.0);                       // N.H
@@ -47,13 +48,17 @@ float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
   float r2 = r * r;
   float c2 = c * c;
-  vec3 t = cross(N, h);
+  vec3 t = cross(g.N, g.h);
   float e = -(dot(t, t) / hn2) / r2;                  // -tan^2/r^2, tan^2 = |N x h|^2 / (N.h)^2
   float k = SK_FRESNEL_FN(h_dot_v, F0) * sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
   // R = exp(e) / (r^2 (N.H)^4) as one scaled exp (common.glsl): exp(e) alone flushes to 0
   // (r ~ 0.01, off the peak) where the value may still be a normal float.
   //   before: e > -87 ? k exp(e) / (r^2 c^4) : exp2(e / ln 2 + log2(k) - log2(r^2) - 2 log2(c^2))
   return sk_scaled_exp(e, k / (r2 * c2 * c2));  // 1 exp, 1 div
+}
+
+float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
+  return sk_cook_torrance_g(sk_make_geometry(N, L, V), roughness, F0);
 }
 
 // Cook-Torrance in Walter et al. 2007's form ("Microfacet Models for Refraction through Rough

@@ -6,6 +6,9 @@
 #define SK_LAMBERT_GLSL
 
 #include "common.glsl"
+#include "geometry.glsl"
+
+float sk_lambert_g(sk_geometry g) { return max(g.nl, 0.0); }
 
 float sk_lambert(vec3 N, vec3 L) { return max(dot(N, L), 0.0); }
 

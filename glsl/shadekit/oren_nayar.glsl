@@ -29,6 +29,7 @@
 #define SK_OREN_NAYAR_GLSL
 
 #include "common.glsl"
+#include "geometry.glsl"
 
 // acos(c) for c in [0, 1] given s = sin = sqrt(1 - c^2) >= 0, without acos/atan:
 // Abramowitz and Stegun 4.4.46, |error| <= 2e-8 rad.
@@ -96,53 +97,65 @@ float sk_oren_nayar_cos_dphi(vec3 pl, vec3 pv, out float one_minus_abs) {
   return c;
 }
 
-// The shared geometry: sines from cross products, angles from sk_acos_poly.
+// The angles the three forms share: sines from cross products, angles from sk_acos_poly.
 // Returns false when N.L <= 0. Outputs as in sk_oren_nayar_full.
-bool sk_oren_nayar_geometry(vec3 N, vec3 L, vec3 V, out float ci, out float cr, out float si,
-                            out float sr, out float ti, out float tr) {
-  ci = dot(N, L);
-  float cv = dot(N, V);
+bool sk_oren_nayar_angles(sk_geometry g, out float ci, out float cr, out float si, out float sr,
+                          out float ti, out float tr) {
+  ci = g.nl;
+  float cv = g.nv;
   cr = sk_saturate(cv);
-  si = length(cross(N, L));
+  si = length(cross(g.N, g.L));
   // The angles from sk_acos_poly (|error| <= 2e-8 rad), not the driver's atan(si, ci): GLSL
   // leaves atan's precision to the implementation, and llvmpipe's costs the full model up to
   // E = 252 at grazing backward scattering (against 5 with the polynomial; docs/models).
   ti = ci > 0.0 ? sk_acos_poly(min(ci, 1.0), si) : 0.5 * SK_PI;
   // Viewer below the horizon: treated as grazing (theta_r = pi/2, sin = 1).
-  sr = cv > 0.0 ? length(cross(N, V)) : 1.0;
+  sr = cv > 0.0 ? length(cross(g.N, g.V)) : 1.0;
   tr = cv > 0.0 ? sk_acos_poly(min(cv, 1.0), sr) : 0.5 * SK_PI;
   return ci > 0.0;
 }
 
-float sk_oren_nayar(vec3 N, vec3 L, vec3 V, float roughness) {
+float sk_oren_nayar_g(sk_geometry g, float roughness) {
   float ci, cr, si, sr, ti, tr;
-  if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
-  float cv = dot(N, V);
-  vec3 pl = L - N * ci, pv = V - N * cv;
+  if (!sk_oren_nayar_angles(g, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
+  float cv = g.nv;
+  vec3 pl = g.L - g.N * ci, pv = g.V - g.N * cv;
   float gamma = clamp(dot(pv, pl), -1.0, 1.0);  // rounding only
   float g1 = min(sk_oren_nayar_one_minus_abs_gamma(pl, pv, gamma, ci, cv), 1.0);
   return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, g1, roughness);
 }
 
-float sk_oren_nayar_paper(vec3 N, vec3 L, vec3 V, float roughness) {
+float sk_oren_nayar(vec3 N, vec3 L, vec3 V, float roughness) {
+  return sk_oren_nayar_g(sk_make_geometry(N, L, V), roughness);
+}
+
+float sk_oren_nayar_paper_g(sk_geometry g, float roughness) {
   float ci, cr, si, sr, ti, tr;
-  if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
+  if (!sk_oren_nayar_angles(g, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
   float g1;
-  float gamma = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V), g1);
+  float gamma = sk_oren_nayar_cos_dphi(g.L - g.N * ci, g.V - g.N * g.nv, g1);
   return sk_oren_nayar_full(ci, cr, si, sr, ti, tr, gamma, g1, roughness);
 }
 
-float sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) {
+float sk_oren_nayar_paper(vec3 N, vec3 L, vec3 V, float roughness) {
+  return sk_oren_nayar_paper_g(sk_make_geometry(N, L, V), roughness);
+}
+
+float sk_oren_nayar_qualitative_g(sk_geometry g, float roughness) {
   float ci, cr, si, sr, ti, tr;
-  if (!sk_oren_nayar_geometry(N, L, V, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
+  if (!sk_oren_nayar_angles(g, ci, cr, si, sr, ti, tr)) return 0.0;  // below horizon
   float unused;
-  float cos_dphi = sk_oren_nayar_cos_dphi(L - N * ci, V - N * dot(N, V), unused);
+  float cos_dphi = sk_oren_nayar_cos_dphi(g.L - g.N * ci, g.V - g.N * g.nv, unused);
   float r2 = roughness * roughness;
   float a = 1.0 - 0.5 * r2 / (r2 + 0.33);
   float b = 0.45 * r2 / (r2 + 0.09);
   float sin_a = ti > tr ? si : sr;
   float sin_b = ti > tr ? sr : si;
   return ci * a + b * max(0.0, cos_dphi) * sin_a * (sin_b * (ci / max(ci, cr)));
+}
+
+float sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) {
+  return sk_oren_nayar_qualitative_g(sk_make_geometry(N, L, V), roughness);
 }
 
 // Notes form without trigonometric calls. Since every form takes its angles from

@@ -12,6 +12,7 @@
 #define SK_PHONG_GLSL
 
 #include "common.glsl"
+#include "geometry.glsl"
 
 // k max(0, R.V)^s for k >= 0 (the lobe of sk_phong scaled, in one exp2: sk_scaled_pow_x_1m).
 float sk_phong_scaled(vec3 N, vec3 L, vec3 V, float shininess, float k) {
@@ -27,14 +28,17 @@ float sk_phong_scaled(vec3 N, vec3 L, vec3 V, float shininess, float k) {
 
 // The same with k = 1, where the lobe cannot flush to 0 before the value does: a plain exp2
 // (sk_phong_scaled's underflow shift would cost 1.3 Ir/eval more on llvmpipe for nothing).
-float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
-  float nl = dot(N, L);
-  if (!(nl > 0.0)) return 0.0;  // light below the horizon
-  vec3 R = 2.0 * nl * N - L;     // reflect(-L, N)
-  float x = dot(R, V);
-  if (!(x > 0.0)) return 0.0;    // outside the lobe (pow rule: also at s = 0)
-  vec3 e = R - V;                // 1 - R.V = |R - V|^2 / 2 below, without cancellation
+float sk_phong_g(sk_geometry g, float shininess) {
+  if (!(g.nl > 0.0)) return 0.0;    // light below the horizon
+  vec3 R = 2.0 * g.nl * g.N - g.L;  // reflect(-L, N)
+  float x = dot(R, g.V);
+  if (!(x > 0.0)) return 0.0;       // outside the lobe (pow rule: also at s = 0)
+  vec3 e = R - g.V;                 // 1 - R.V = |R - V|^2 / 2 below, without cancellation
   return exp2(max(shininess, 0.0) * sk_log2_x_1m(x, 0.5 * dot(e, e)));
+}
+
+float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
+  return sk_phong_g(sk_make_geometry(N, L, V), shininess);
 }
 
 // Energy-normalized Phong (Lafortune and Willems 1994, "Using the modified Phong reflectance

@@ -13,6 +13,7 @@
 #define SK_TOON_GLSL
 
 #include "common.glsl"
+#include "geometry.glsl"
 
 float sk_toon_level(float intensity) {
   if (intensity > 0.95) return 1.0;
@@ -22,5 +23,7 @@ float sk_toon_level(float intensity) {
 }
 
 float sk_toon(vec3 N, vec3 L) { return sk_toon_level(max(dot(N, L), 0.0)); }
+
+float sk_toon_g(sk_geometry g) { return sk_toon_level(max(g.nl, 0.0)); }
 
 #endif  // SK_TOON_GLSL

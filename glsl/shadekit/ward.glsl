@@ -25,23 +25,27 @@
 #define SK_WARD_GLSL
 
 #include "common.glsl"
+#include "geometry.glsl"
 
 // k exp(e) for k >= 0, e <= 0 (sk_scaled_exp, common.glsl: no separate underflow of exp(e)).
 float sk_ward_scaled_exp(float e, float k) { return sk_scaled_exp(e, k); }
 
-float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
-  float cos_l = dot(N, L);
-  float cos_v = dot(N, V);
+float sk_ward_g(sk_geometry g, float roughness) {
+  float cos_l = g.nl;
+  float cos_v = g.nv;
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 h = sk_half_sum(L, V);                        // L + V, unnormalized: tan^2 is a ratio
-  float hn = dot(N, h);
-  float hn2 = hn * hn;
+  // h = L + V of the unit vectors, not normalized: tan^2 is a ratio
+  float hn2 = g.hn * g.hn;
   if (!(hn2 > 0.0)) return 0.0;                       // N.h -> 0: exp(-inf) = 0, no inf/0
-  vec3 t = cross(N, h);
+  vec3 t = cross(g.N, g.h);
   float tan2 = dot(t, t) / hn2;                       // = (1 - c^2)/c^2, no cancellation
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
   float r2 = r * r;
   return sk_ward_scaled_exp(-tan2 / r2, sqrt(cos_l) / (sqrt(cos_v) * (4.0 * SK_PI * r2)));
+}
+
+float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
+  return sk_ward_g(sk_make_geometry(N, L, V), roughness);
 }
 
 // The cheaper form: sk_ward on the plain sum h = L + V (no sk_half_sum correction) and

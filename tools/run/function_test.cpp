@@ -57,8 +57,12 @@ bool oracle_expected(const FunctionTest& t, int rc, int cases, std::vector<doubl
 
 }  // namespace
 
-std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& path, const RunOptions& o) {
+std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& path, const RunOptions& options) {
   auto start = std::chrono::steady_clock::now();
+  // The test file's own folder after the -I folders: a test may include a wrapper module kept
+  // beside it (tests/functions/sk_test/), never shadowing a package module.
+  RunOptions o = options;
+  o.include_dirs.push_back(std::filesystem::absolute(path).parent_path());
   TestFile f = load_test_file(path);
   if (o.max_cases > 0)  // random sweeps only: a grid keeps its size (inputs.cpp)
     for (auto& t : f.tests) t.count = std::min(t.count, o.max_cases);

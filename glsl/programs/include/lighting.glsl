@@ -21,8 +21,9 @@ vec3 sk_program_ambient() {
 // array only with a loop index or a constant (GLSL ES 1.00, Appendix A.5), never with a
 // function parameter, and WebGL 1 holds ES 1.00 shaders to that.
 vec3 sk_program_light(vec3 Md, vec3 Ms, vec3 N, vec3 L, vec3 V) {
-  float d = sk_program_diffuse(N, L, V, Ms);
-  float s = sk_program_specular(N, L, V, Ms, SK_FRONT_MATERIAL.shininess);
+  sk_geometry g = sk_make_geometry(N, L, V);  // N.L, N.V, h once for both terms
+  float d = sk_program_diffuse(g, Ms);
+  float s = sk_program_specular(g, Ms, SK_FRONT_MATERIAL.shininess);
   return Md * SK_FRONT_MATERIAL.diffuse.rgb * d + Ms * SK_FRONT_MATERIAL.specular.rgb * s;
 }
 

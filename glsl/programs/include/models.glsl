@@ -20,6 +20,7 @@
 #define SK_PROGRAM_MODELS_GLSL
 
 #include "model_ids.glsl"
+#include "shadekit/geometry.glsl"
 #define SK_FORM_EXACT 0
 #define SK_FORM_FAST 1
 #define SK_FORM_QUALITATIVE 2
@@ -31,19 +32,18 @@
 #ifndef SK_WARD_FORM
 #define SK_WARD_FORM SK_FORM_EXACT
 #endif
-#if SK_OREN_NAYAR_FORM == SK_FORM_FAST
-#define sk_program_oren_nayar sk_oren_nayar_fast
-#elif SK_OREN_NAYAR_FORM == SK_FORM_QUALITATIVE
-#define sk_program_oren_nayar sk_oren_nayar_qualitative
+// Each on the light's shared geometry (shadekit/geometry.glsl), computed once per light.
+#if SK_OREN_NAYAR_FORM == SK_FORM_QUALITATIVE
+#define sk_program_oren_nayar(g, r) sk_oren_nayar_qualitative_g(g, r)
 #elif SK_OREN_NAYAR_FORM == SK_FORM_PAPER
-#define sk_program_oren_nayar sk_oren_nayar_paper
-#else
-#define sk_program_oren_nayar sk_oren_nayar
+#define sk_program_oren_nayar(g, r) sk_oren_nayar_paper_g(g, r)
+#else  // SK_FORM_EXACT, and SK_FORM_FAST (sk_oren_nayar_fast, retired: the same function)
+#define sk_program_oren_nayar(g, r) sk_oren_nayar_g(g, r)
 #endif
 #if SK_WARD_FORM == SK_FORM_FAST
-#define sk_program_ward sk_ward_fast
+#define sk_program_ward(g, r) sk_ward_fast(g.N, g.L, g.V, r)
 #else
-#define sk_program_ward sk_ward
+#define sk_program_ward(g, r) sk_ward_g(g, r)
 #endif
 // Read by shadekit/fresnel.glsl, which the modules below include.
 #if defined(SK_FRESNEL_FORM) && SK_FRESNEL_FORM == SK_FORM_POW
@@ -182,41 +182,42 @@ const float sk_nv = SK_CONST_NV;
 float sk_program_F0(vec3 Ms) { return sk_F0 >= 0.0 ? sk_F0 : (Ms.r + Ms.g + Ms.b) / 3.0; }
 #endif
 
-// Geometric diffuse factor of the selected model (everything but M_d rho_d).
-float sk_program_diffuse(vec3 N, vec3 L, vec3 V, vec3 Ms) {
+// Geometric diffuse factor of the selected model (everything but M_d rho_d), on the light's
+// geometry g = sk_make_geometry(N, L, V), shared with the specular term.
+float sk_program_diffuse(sk_geometry g, vec3 Ms) {
   float d = 0.0;
 #ifdef SK_USE_DIFFUSE_LAMBERT
-  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_LAMBERT) d = sk_lambert(N, L);
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_LAMBERT) d = sk_lambert_g(g);
 #endif
 #ifdef SK_USE_DIFFUSE_OREN_NAYAR
-  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_OREN_NAYAR) d = sk_program_oren_nayar(N, L, V, sk_roughness);
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_OREN_NAYAR) d = sk_program_oren_nayar(g, sk_roughness);
 #endif
 #ifdef SK_USE_DIFFUSE_ASHIKHMIN_SHIRLEY
-  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_ASHIKHMIN_SHIRLEY) d = sk_ashikhmin_shirley_diffuse(N, L, V, sk_program_F0(Ms));
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_ASHIKHMIN_SHIRLEY) d = sk_ashikhmin_shirley_diffuse_g(g, sk_program_F0(Ms));
 #endif
 #ifdef SK_USE_DIFFUSE_TOON
-  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_TOON) d = sk_toon(N, L);
+  if (SK_DIFFUSE_MODEL == SK_DIFFUSE_TOON) d = sk_toon_g(g);
 #endif
   return d;
 }
 
-// Geometric specular factor of the selected model (everything but M_s rho_s).
-float sk_program_specular(vec3 N, vec3 L, vec3 V, vec3 Ms, float shininess) {
+// Geometric specular factor of the selected model (everything but M_s rho_s), on the same g.
+float sk_program_specular(sk_geometry g, vec3 Ms, float shininess) {
   float s = 0.0;
 #ifdef SK_USE_SPECULAR_PHONG
-  if (SK_SPECULAR_MODEL == SK_SPECULAR_PHONG) s = sk_phong(N, L, V, shininess);
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_PHONG) s = sk_phong_g(g, shininess);
 #endif
 #ifdef SK_USE_SPECULAR_BLINN_PHONG
-  if (SK_SPECULAR_MODEL == SK_SPECULAR_BLINN_PHONG) s = sk_blinn_phong(N, L, V, shininess);
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_BLINN_PHONG) s = sk_blinn_phong_g(g, shininess);
 #endif
 #ifdef SK_USE_SPECULAR_ASHIKHMIN_SHIRLEY
-  if (SK_SPECULAR_MODEL == SK_SPECULAR_ASHIKHMIN_SHIRLEY) s = sk_ashikhmin_shirley_specular(N, L, V, sk_nu, sk_nv, sk_program_F0(Ms));
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_ASHIKHMIN_SHIRLEY) s = sk_ashikhmin_shirley_specular_g(g, sk_nu, sk_nv, sk_program_F0(Ms));
 #endif
 #ifdef SK_USE_SPECULAR_WARD
-  if (SK_SPECULAR_MODEL == SK_SPECULAR_WARD) s = sk_program_ward(N, L, V, sk_roughness);
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_WARD) s = sk_program_ward(g, sk_roughness);
 #endif
 #ifdef SK_USE_SPECULAR_COOK_TORRANCE
-  if (SK_SPECULAR_MODEL == SK_SPECULAR_COOK_TORRANCE) s = sk_cook_torrance(N, L, V, sk_roughness, sk_program_F0(Ms));
+  if (SK_SPECULAR_MODEL == SK_SPECULAR_COOK_TORRANCE) s = sk_cook_torrance_g(g, sk_roughness, sk_program_F0(Ms));
 #endif
   return s;
 }
