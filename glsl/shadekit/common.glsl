@@ -94,6 +94,7 @@ float sk_clamped_pow(float x, float s) {
 // (GLSL has no log1p: log2(1.0 - d) would lose d's low digits in the rounding of 1 - d).
 // Series of 2 atanh(z), z = d / (2 - d) <= 1/7 (truncation < 2e-10 relative).
 float sk_log2_1m_series(float d) {
+  // shadekit-lint: ignore div-by-zero d <= 0.25 by contract (the callers' d > 0.25 test): 2 - d >= 1.75
   float z = d / (2.0 - d);
   float z2 = z * z;
   float p = 1.0 + z2 * (1.0 / 3.0 + z2 * (1.0 / 5.0 + z2 * (1.0 / 7.0 + z2 * (1.0 / 9.0 + z2 * (1.0 / 11.0)))));

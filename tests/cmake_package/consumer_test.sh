@@ -168,13 +168,15 @@ sed -i '15s/.*/#include "no_such_module.glsl"/' "$pkg/glsl/shadekit/toon.glsl"
 check "a missing include fails the build" not build error-include "${keep_going[@]}"
 check "the log names glsl/shadekit/toon.glsl:15:10" grep -q "glsl/shadekit/toon.glsl:15:10: error: cannot find \"no_such_module.glsl\"" "$tmp/error-include.log"
 cp "$tmp/toon.glsl" "$pkg/glsl/shadekit/toon.glsl"
-sed -i '21s/return 0.0;/return sk_no_such_level;/' "$pkg/glsl/shadekit/toon.glsl"
+# The first plain `return 0.0;` of toon.glsl (sk_toon_level's last level), wherever it sits.
+ret=$(grep -n '^  return 0.0;$' "$pkg/glsl/shadekit/toon.glsl" | head -1 | cut -d: -f1)
+sed -i "${ret}s/return 0.0;/return sk_no_such_level;/" "$pkg/glsl/shadekit/toon.glsl"
 check "an undeclared identifier fails the build" not build error-glsl "${keep_going[@]}"
-check "the log names glsl/shadekit/toon.glsl:21 (glslang)" grep -q "glsl/shadekit/toon.glsl:21: error: 'sk_no_such_level' : undeclared identifier" "$tmp/error-glsl.log"
+check "the log names glsl/shadekit/toon.glsl:$ret (glslang)" grep -q "glsl/shadekit/toon.glsl:$ret: error: 'sk_no_such_level' : undeclared identifier" "$tmp/error-glsl.log"
 stamps >"$tmp/after-error"
 check "a failed build writes nothing" test -z "$(changed "$tmp/before-error" "$tmp/after-error")"
 check "the same error fails the Mesa-validated toon" not build error-mesa --target consumer_mesa
-check "the log names glsl/shadekit/toon.glsl:21:COL (Mesa)" grep -Eq "glsl/shadekit/toon.glsl:21:[0-9]+: error: .sk_no_such_level. undeclared" "$tmp/error-mesa.log"
+check "the log names glsl/shadekit/toon.glsl:$ret:COL (Mesa)" grep -Eq "glsl/shadekit/toon.glsl:$ret:[0-9]+: error: .sk_no_such_level. undeclared" "$tmp/error-mesa.log"
 check "Mesa's toon wrote nothing" test -z "$(find "$b/shadekit/consumer_mesa" -type f ! -name '*.d' 2>/dev/null)"
 cp "$tmp/toon.glsl" "$pkg/glsl/shadekit/toon.glsl"
 check "with the module fixed the build succeeds" build fixed

@@ -115,12 +115,14 @@ engine_pid=$!
 for _ in $(seq 100); do grep -q "watching" "$tmp/watch.log" && break; sleep 0.1; done
 check "engine --watch starts watching the package" grep -q "watching .* files of $pkg/manifest.toml" "$tmp/watch.log"
 cp "$lambert" "$tmp/lambert.orig"
-sed -i 's/return max(dot(N, L), 0.0);/return max(dot(N, L), 0.0) +;/' "$lambert"
+# sk_lambert_g's line: the programs call the models on the per-light geometry
+line=$(grep -n 'return max(g.nl, 0.0);' "$lambert" | head -1 | cut -d: -f1)
+sed -i 's/return max(g.nl, 0.0);/return max(g.nl, 0.0) +;/' "$lambert"
 for _ in $(seq 100); do grep -q "keeping the program" "$tmp/watch.log" && break; sleep 0.1; done
 # glslang reports a syntax error without a column: LINE, and :COL where it has one.
-check "an edit with an error is reported at the module's line" grep -Eq "shadekit/lambert.glsl:10(:[0-9]+)?: error" "$tmp/watch.log"
+check "an edit with an error is reported at the module's line" grep -Eq "shadekit/lambert.glsl:$line(:[0-9]+)?: error" "$tmp/watch.log"
 check "... and the running program is kept" grep -q "has errors: keeping the program that runs" "$tmp/watch.log"
-sed 's/return max(dot(N, L), 0.0);/return 0.5 * max(dot(N, L), 0.0);/' "$tmp/lambert.orig" >"$lambert"
+sed 's/return max(g.nl, 0.0);/return 0.5 * max(g.nl, 0.0);/' "$tmp/lambert.orig" >"$lambert"
 for _ in $(seq 200); do kill -0 "$engine_pid" 2>/dev/null || break; sleep 0.1; done
 if kill -0 "$engine_pid" 2>/dev/null; then
   fail "engine --watch --reloads 1 exits after the reload (still running after 20 s)"

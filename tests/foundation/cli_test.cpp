@@ -132,7 +132,7 @@ TEST(foundationCli, DepfileListsIncludedModules) {
   std::string frag = ft::read_file(p.dir / "out/120/lambert.frag.d");
   EXPECT_EQ(frag,
             "out/120/lambert.frag: glsl/programs/lambert/lambert.frag glsl/shadekit/lambert.glsl "
-            "glsl/shadekit/common.glsl\n");
+            "glsl/shadekit/common.glsl glsl/shadekit/geometry.glsl\n");
   std::string vert = ft::read_file(p.dir / "out/450/lambert.vert.d");
   EXPECT_EQ(vert, "out/450/lambert.vert: glsl/programs/lambert/lambert.vert\n");
   auto nodep = run_cli("build --out out-nodep", p.dir.path());

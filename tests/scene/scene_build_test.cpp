@@ -76,8 +76,10 @@ TEST(sceneBuild, ProgramsContainOnlyTheirModelsAndValidateEverywhere) {
   ASSERT_TRUE(b.ok()) << (b.diags.empty() ? "" : format_gcc(b.diags.front()));
   ASSERT_EQ(b.plan.programs.size(), 2u);
   ASSERT_EQ(b.programs.size(), 10u);
-  std::map<std::string, std::set<std::string>> allowed = {{"oren_nayar-none", {"oren_nayar.glsl", "common.glsl"}},
-                                                          {"lambert-ward", {"lambert.glsl", "ward.glsl", "common.glsl"}}};
+  // geometry.glsl: the per-light geometry every model's entry points share
+  std::map<std::string, std::set<std::string>> allowed = {
+      {"oren_nayar-none", {"oren_nayar.glsl", "common.glsl", "geometry.glsl"}},
+      {"lambert-ward", {"lambert.glsl", "ward.glsl", "common.glsl", "geometry.glsl"}}};
   for (const auto& p : b.programs) {
     SCOPED_TRACE(p.build.program + " on " + p.build.target.name());
     EXPECT_EQ(p.build.glslang, Check::Pass);

@@ -217,15 +217,19 @@ TEST(stripPrograms, AnErrorInAKeptLineIsReportedAtItsModuleLine) {
       const Variant& v = p.stripped[s];
       auto lines = lines_of(v.text), plain = lines_of(v.text_plain);
       // Statements inside function bodies of the modules (and one-line functions).
+      // (A struct's member declarations end with ';' at depth 1 too: not statements.)
       std::vector<std::size_t> candidates;
       int depth = 0;
+      bool in_struct = false;
       for (std::size_t i = 0; i < lines.size(); ++i) {
         std::string t = trim(lines[i]);
+        if (depth == 0 && t.rfind("struct ", 0) == 0) in_struct = true;
         bool one_line = depth == 0 && t.find('{') != std::string::npos && t.back() == '}';
-        if (((depth > 0 && !t.empty() && t.back() == ';') || one_line) && t[0] != '#' &&
+        if (((depth > 0 && !in_struct && !t.empty() && t.back() == ';') || one_line) && t[0] != '#' &&
             v.map.lookup(static_cast<int>(i) + 1)->file != v.map.files()[0])
           candidates.push_back(i);
         for (char c : lines[i]) depth += c == '{' ? 1 : c == '}' ? -1 : 0;
+        if (depth == 0) in_struct = false;
       }
       ASSERT_FALSE(candidates.empty());
       for (std::size_t k = 0; k < 4; ++k) {

@@ -32,7 +32,9 @@
 #ifndef SK_WARD_FORM
 #define SK_WARD_FORM SK_FORM_EXACT
 #endif
-// Each on the light's shared geometry (shadekit/geometry.glsl), computed once per light.
+// Each on the light's shared geometry (shadekit/geometry.glsl), computed once per light; named
+// only in the programs that can call them.
+#if !defined(SK_DIFFUSE) || SK_DIFFUSE == SK_DIFFUSE_OREN_NAYAR
 #if SK_OREN_NAYAR_FORM == SK_FORM_QUALITATIVE
 #define sk_program_oren_nayar(g, r) sk_oren_nayar_qualitative_g(g, r)
 #elif SK_OREN_NAYAR_FORM == SK_FORM_PAPER
@@ -40,10 +42,13 @@
 #else  // SK_FORM_EXACT, and SK_FORM_FAST (sk_oren_nayar_fast, retired: the same function)
 #define sk_program_oren_nayar(g, r) sk_oren_nayar_g(g, r)
 #endif
+#endif
+#if !defined(SK_SPECULAR) || SK_SPECULAR == SK_SPECULAR_WARD
 #if SK_WARD_FORM == SK_FORM_FAST
 #define sk_program_ward(g, r) sk_ward_fast(g.N, g.L, g.V, r)
 #else
 #define sk_program_ward(g, r) sk_ward_g(g, r)
+#endif
 #endif
 // Read by shadekit/fresnel.glsl, which the modules below include.
 #if defined(SK_FRESNEL_FORM) && SK_FRESNEL_FORM == SK_FORM_POW
