@@ -51,7 +51,7 @@ std::vector<double> spread_labels(const std::vector<double>& ys, double top, dou
     double limit = i + 1 < ys.size() ? out[i + 1] - step : bottom;
     out[i] = std::min(out[i], limit);
   }
-  return out;  // in [top, bottom] as long as (n - 1) step fits; the caller sizes the panel so
+  return out;  // in [top, bottom] whenever (n - 1) step fits, which svg_panels sizes the panel for
 }
 
 std::string svg_panels(const std::vector<Panel>& panels, const PanelSpec& sp) {
