@@ -68,8 +68,9 @@ std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
   s += fmt::format(
       "Each default function beside its naive twin (tests/bench/naive/sk_naive/twins.glsl: the same formula written "
       "plainly, no guards; never shipped), same inputs, same reference. Goal: cost at most {:.2f}x the twin's "
-      "(callgrind Ir/eval where measured, deterministic; ns/eval always), with the same or better max E, wc max rel "
-      "and no NaN / Inf / negative value on the hard cases. \"noise\": both below {:.2f} ns/eval, within the "
+      "(callgrind Ir/eval where measured, deterministic; ns/eval always), with the same or better max E (or E <= 16), "
+      "wc max rel (within 1.5x and 1e-7: the rounding of a different order of operations) and no NaN / Inf / "
+      "negative value on the hard cases. \"noise\": both below {:.2f} ns/eval, within the "
       "timing noise; ns ratios are noisy on llvmpipe in general (its callgrind Ir are not).\n\n", cost_goal, kNsNoise);
   s += "| function | target | ns/eval ours / twin | ns ratio | Ir/eval ours / twin | Ir ratio | max E ours / twin | "
        "wc max rel ours / twin | hard NaN+Inf+neg ours / twin | goal |\n|---|---|---|---|---|---|---|---|---|---|\n";
