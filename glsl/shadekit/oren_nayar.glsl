@@ -159,7 +159,7 @@ float sk_oren_nayar_qualitative(vec3 N, vec3 L, vec3 V, float roughness) {
 }
 
 // Notes form without trigonometric calls. Since every form takes its angles from
-// sk_acos_poly (the driver's atan was the less accurate, see sk_oren_nayar_geometry), this is
+// sk_acos_poly (the driver's atan was the less accurate, see sk_oren_nayar_angles), this is
 // sk_oren_nayar itself, kept under its name for the programs and scenes that select it.
 float sk_oren_nayar_fast(vec3 N, vec3 L, vec3 V, float roughness) {
   return sk_oren_nayar(N, L, V, roughness);

@@ -26,8 +26,9 @@ float sk_phong_scaled(vec3 N, vec3 L, vec3 V, float shininess, float k) {
   return sk_scaled_pow_x_1m(k, x, d, max(shininess, 0.0));  // from d near the peak, else x
 }
 
-// The same with k = 1, where the lobe cannot flush to 0 before the value does: a plain exp2
-// (sk_phong_scaled's underflow shift would cost 1.3 Ir/eval more on llvmpipe for nothing).
+// The same with k = 1, where the lobe cannot flush to 0 before the value does: a plain exp2.
+// Written out rather than through sk_phong_scaled or a shared lobe helper: measured on llvmpipe,
+// the helper (bool with out x, d) costs 0.3-1.8 Ir/eval more (14.8-16.3 against 14.5).
 float sk_phong_g(sk_geometry g, float shininess) {
   if (!(g.nl > 0.0)) return 0.0;    // light below the horizon
   vec3 R = 2.0 * g.nl * g.N - g.L;  // reflect(-L, N)
