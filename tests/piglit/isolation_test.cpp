@@ -29,7 +29,7 @@ TEST(piglit_isolation, ResultsComeBackInOrderWithTimes) {
   std::vector<std::filesystem::path> files = {
       piglit_test::fixture("vertex_data.shader_test"),
       piglit_test::write_test("iso_skip", "[require]\nGL_ARB_nonexistent_extension\n[fragment shader]\n"),
-      piglit_test::write_test("iso_bad", "[fragment shader]\n[test]\nclear color 1\n")};
+      piglit_test::write_test("iso_bad", "[fragment shader]\n[test]\nfrobnicate 1\n")};
   auto results = run_shader_tests(files, {});
   ASSERT_EQ(results.size(), 3u);
   EXPECT_EQ(results[0].verdict, Verdict::Pass) << results[0].message;

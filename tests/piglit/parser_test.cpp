@@ -54,12 +54,35 @@ TEST(piglit_parser, ApiFromRequire) {
   EXPECT_EQ(parse("[require]\nGLSL < 1.30\n[fragment shader]\n").test.glsl.op, Compare::LT);
 }
 
-TEST(piglit_parser, RejectsBadNumberWithLine) {
+// shader_runner's parse_floats / parse_ints: as many numbers as the command takes, stopping
+// at the first non-number; what is left on the line is ignored, a missing value is 0.
+TEST(piglit_parser, NumbersAreReadAsShaderRunnerReadsThem) {
   ParseResult r = parse("[require]\nGLSL >= 1.10\n[fragment shader]\nvoid main(){}\n[test]\n"
-                        "clear\nprobe all rgba 0 1 zz 1\n");
-  ASSERT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("t.shader_test:7: error:"), std::string::npos) << r.error;
-  EXPECT_NE(r.error.find("zz"), std::string::npos) << r.error;
+                        "probe all rgba 0 1 zz 1\n"
+                        "probe rgb 1 1 0.5 0.5 0.5 0.5\n"
+                        "uniform vec4 arg0 0.5 -1.5 1.5, 0.0\n"
+                        "uniform int i 010 # octal, as strtoll base 0 reads it\n"
+                        "uniform uint u -1\n"
+                        "tolerance 0.05\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto& c = r.test.commands;
+  ASSERT_EQ(c.size(), 6u);
+  EXPECT_EQ(c[0].f, (std::vector<float>{0, 1, 0, 0}));
+  EXPECT_EQ(c[1].f, (std::vector<float>{1, 1, 0.5f, 0.5f, 0.5f}));
+  EXPECT_EQ(c[2].f, (std::vector<float>{0.5f, -1.5f, 1.5f, 0}));
+  EXPECT_EQ(c[3].i, (std::vector<std::int64_t>{8}));
+  EXPECT_EQ(c[4].i, (std::vector<std::int64_t>{0xffffffffLL}));
+  EXPECT_EQ(c[5].count, 1);
+}
+
+TEST(piglit_parser, TextBeforeTheFirstSectionAndUnknownRequirementsAreIgnored) {
+  ParseResult r = parse("/* From section 5.6 of the spec */\n// a note\n[require]\nGLSL >= 1.10\n"
+                        "/* built-in functions could be overridden\n*/\n[fragment shader]\n"
+                        "\n// leading comment\n#version 110\nvoid main(){}\n[test]\nclear\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.test.skip_reason.empty()) << r.test.skip_reason;
+  ASSERT_EQ(r.test.shaders.size(), 1u);
+  EXPECT_TRUE(r.test.shaders[0].version_follows);
 }
 
 TEST(piglit_parser, RejectsMalformedSectionHeader) {
@@ -83,8 +106,8 @@ TEST(piglit_parser, RejectsBadRequirementsAndArity) {
             std::string::npos);
   EXPECT_NE(parse("[require]\nSIZE 10\n[fragment shader]\n").error.find(":2: error:"),
             std::string::npos);
-  ParseResult r = parse("[fragment shader]\n[test]\nuniform vec3 v 1 2\n");
-  EXPECT_NE(r.error.find(":3: error:"), std::string::npos) << r.error;
+  ParseResult r = parse("[fragment shader]\n[test]\nenable GL_FOO\n");
+  EXPECT_NE(r.error.find(":3: error: Bad enable/disable enum"), std::string::npos) << r.error;
   r = parse("[fragment shader]\n[vertex data]\na/float/vec2\n1 2 3\n");
   EXPECT_NE(r.error.find(":4: error:"), std::string::npos) << r.error;
 }
@@ -95,10 +118,14 @@ TEST(piglit_parser, UnsupportedIsASkipReasonNotAnError) {
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_NE(r.test.skip_reason.find("[geometry shader]"), std::string::npos);
   EXPECT_EQ(r.test.skip_line, 4);
-  r = parse("[fragment shader]\n[test]\nclear\nfrobnicate 1 2\n");
+  // A command shader_runner knows but we do not run is a skip; one it does not know fails.
+  r = parse("[fragment shader]\n[test]\nclear\ncompute 1 1 1\n");
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_NE(r.test.skip_reason.find("frobnicate"), std::string::npos);
+  EXPECT_NE(r.test.skip_reason.find("compute"), std::string::npos);
   EXPECT_EQ(r.test.skip_line, 4);
+  r = parse("[fragment shader]\n[test]\nclear\nfrobnicate 1 2\n");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(":4: error: unknown command \"frobnicate 1 2\""), std::string::npos) << r.error;
 }
 
 TEST(piglit_parser, HexFloatsAreBitPatterns) {

@@ -80,7 +80,7 @@ TEST(piglit_runner, LinkErrorWithBadShaderPasses) {
   EXPECT_NE(r.message.find("Failed to link"), std::string::npos) << r.message;
   r = run("link_error_expected", solid("", "gl_FragColor = vec4(1.0);", "link error\n"));
   EXPECT_EQ(r.verdict, Verdict::Fail);
-  EXPECT_NE(r.message.find("expected link error"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("link error expected"), std::string::npos) << r.message;
 }
 
 TEST(piglit_runner, RelativeProbeAndProbeRect) {
@@ -159,7 +159,7 @@ TEST(piglit_runner, UnmetVersionAndUnsupportedCommandSkip) {
   EXPECT_EQ(r.verdict, Verdict::Skip) << r.message;
   r = run("glsl_lt", solid("", "gl_FragColor = vec4(1);", "clear\n", "GLSL < 1.30\n"));
   EXPECT_EQ(r.verdict, Verdict::Skip) << r.message;
-  r = run("unsupported_cmd", solid("", "gl_FragColor = vec4(1);", "clear\nenable GL_CLIP_PLANE0\n"));
+  r = run("unsupported_cmd", solid("", "gl_FragColor = vec4(1);", "clear\ncompute 1 1 1\n"));
   EXPECT_EQ(r.verdict, Verdict::Skip) << r.message;
   EXPECT_EQ(r.line, 15);
 }
@@ -186,7 +186,7 @@ TEST(piglit_runner, VersionIsPrependedFromRequire) {
 }
 
 TEST(piglit_runner, MalformedFileIsRejectedWithLine) {
-  auto r = run("malformed", solid("", "gl_FragColor = vec4(1);", "clear\nprobe rgb 1 2 x 0 0\n"));
+  auto r = run("malformed", solid("", "gl_FragColor = vec4(1);", "clear\nfrobnicate 1 2\n"));
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_TRUE(r.malformed);
   EXPECT_EQ(r.line, 15);

@@ -1,12 +1,24 @@
-// [test] command lines -> Command (piglit's syntax); number helpers shared by the parser.
+// [test] command lines -> Command, read the way piglit's shader_runner reads them
+// (tests/shaders/shader_runner.c, piglit_display; piglit 0~git20220119):
+// - a command is a literal prefix after leading blanks ("clear" matches "clear" and "clearx");
+//   the commands are tried in shader_runner's order, so "clear color " wins over "clear";
+// - numbers are read as strtod/strtoll read them, as many as the command takes, stopping at
+//   the first thing that is not one: extra numbers, a trailing comma or "# comment" are
+//   ignored; a missing value is 0 (shader_runner leaves it undefined);
+// - "( x , y )" forms are matched with sscanf and shader_runner's own patterns: a line that
+//   does not match falls through to the next command, as there.
+// A command shader_runner knows but we do not run is a skip; one it does not know at all is
+// an error (shader_runner fails the test with "unknown command").
 #include <fmt/format.h>
 
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 
+#include "piglit/scan.h"
 #include "piglit/shader_test.h"
 
 namespace sk::piglit::detail {
@@ -64,171 +76,250 @@ bool parse_float(const std::string& tok, float* out) {
   return true;
 }
 
+// data_commands.cpp
+bool parse_texture(const char* line, Command* c);
+bool parse_texparameter(const char* rest, Command* c, std::string* error);
+bool parse_uniform(const char* rest, Command* c, std::string* unsupported);
+
 namespace {
 
-// Everything after the keyword words, with piglit's "(x, y)" punctuation (and a stray
-// trailing ";", which shader_runner ignores) turned into spaces.
-std::vector<std::string> numbers_after(const std::string& line, std::size_t words) {
-  auto tok = split_ws(line);
-  std::string rest;
-  for (std::size_t k = words; k < tok.size(); ++k) rest += tok[k] + " ";
-  for (char& ch : rest)
-    if (ch == '(' || ch == ')' || ch == ',' || ch == ';') ch = ' ';
-  return split_ws(rest);
-}
-
-bool floats(const std::vector<std::string>& toks, std::size_t want, std::vector<float>* out,
-            const std::string& line, std::string* error) {
-  if (toks.size() != want) {
-    *error = fmt::format("'{}': expected {} numbers, got {}", line, want, toks.size());
-    return false;
-  }
-  for (const auto& t : toks) {
-    float v = 0;
-    if (!parse_float(t, &v)) {
-      *error = fmt::format("bad number '{}' in '{}'", t, line);
-      return false;
-    }
-    out->push_back(v);
-  }
-  return true;
-}
+using namespace scan;
 
 const std::map<std::string, GLenum>& draw_modes() {
   static const std::map<std::string, GLenum> m = {
       {"GL_POINTS", GL_POINTS}, {"GL_LINES", GL_LINES}, {"GL_LINE_STRIP", GL_LINE_STRIP},
       {"GL_LINE_LOOP", GL_LINE_LOOP}, {"GL_TRIANGLES", GL_TRIANGLES},
       {"GL_TRIANGLE_STRIP", GL_TRIANGLE_STRIP}, {"GL_TRIANGLE_FAN", GL_TRIANGLE_FAN},
-      {"GL_QUADS", 0x0007}, {"GL_QUAD_STRIP", 0x0008}, {"GL_POLYGON", 0x0009}};
+      {"GL_QUADS", 0x0007}, {"GL_QUAD_STRIP", 0x0008}, {"GL_POLYGON", 0x0009},
+      {"GL_LINES_ADJACENCY", 0x000A}, {"GL_LINE_STRIP_ADJACENCY", 0x000B},
+      {"GL_TRIANGLES_ADJACENCY", 0x000C}, {"GL_TRIANGLE_STRIP_ADJACENCY", 0x000D},
+      {"GL_PATCHES", 0x000E}};
   return m;
 }
 
-// Number of values a uniform type takes; 0 = unsupported, negative = integer type.
-int uniform_arity(const std::string& t, bool* integer) {
-  *integer = false;
-  if (t == "float") return 1;
-  if (t == "int" || t == "uint" || t == "bool") { *integer = true; return 1; }
-  if (t.size() == 4 && t.rfind("vec", 0) == 0 && t[3] >= '2' && t[3] <= '4') return t[3] - '0';
-  if (t.size() == 5 && (t[0] == 'i' || t[0] == 'u' || t[0] == 'b') && t.substr(1, 3) == "vec" &&
-      t[4] >= '2' && t[4] <= '4') {
-    *integer = true;
-    return t[4] - '0';
-  }
-  if (t.rfind("mat", 0) == 0) {
-    if (t.size() == 4 && t[3] >= '2' && t[3] <= '4') return (t[3] - '0') * (t[3] - '0');
-    if (t.size() == 6 && t[4] == 'x' && t[3] >= '2' && t[3] <= '4' && t[5] >= '2' && t[5] <= '4')
-      return (t[3] - '0') * (t[5] - '0');
-  }
-  return 0;
+// shader_runner's enable_table.
+bool enable_cap(const std::string& w, GLenum* cap) {
+  static const std::map<std::string, GLenum> m = {
+      {"GL_CLIP_PLANE0", 0x3000}, {"GL_CLIP_PLANE1", 0x3001}, {"GL_CLIP_PLANE2", 0x3002},
+      {"GL_CLIP_PLANE3", 0x3003}, {"GL_CLIP_PLANE4", 0x3004}, {"GL_CLIP_PLANE5", 0x3005},
+      {"GL_CLIP_PLANE6", 0x3006}, {"GL_CLIP_PLANE7", 0x3007},
+      {"GL_VERTEX_PROGRAM_TWO_SIDE", 0x8643}, {"GL_PROGRAM_POINT_SIZE", 0x8642},
+      {"GL_DEPTH_TEST", GL_DEPTH_TEST}, {"GL_DEPTH_CLAMP", 0x864F}};
+  auto it = m.find(w);
+  if (it == m.end()) return false;
+  *cap = it->second;
+  return true;
+}
+
+// Commands shader_runner knows that we do not run: a skip (prefixes, in its spelling).
+bool known_unsupported(const char* s) {
+  static const char* const prefixes[] = {
+      "active shader program", "atomic counter", "compute", "draw rect patch", "draw rect ortho patch",
+      "draw instanced rect", "draw arrays instanced", "depthfunc", "fb ", "blit ", "image texture",
+      "memory barrier", "blend barrier", "fbfetch barrier", "viewport", "probe depth", "probe ssbo",
+      "probe atomic counter", "probe xfb", "relative probe rect rgba int", "polygon mode", "ssbo",
+      "xfb ", "texture ", "resident ", "texcoord", "subuniform", "parameter ", "patch parameter",
+      "program binary", "provoking vertex", "ubo array index", "block ", "active uniform",
+      "verify ", "vertex attrib", "newlist", "endlist", "calllist", "deletelist", "light "};
+  for (const char* p : prefixes)
+    if (lit(s, p)) return true;
+  return false;
 }
 
 }  // namespace
 
-bool parse_command(const std::string& line, int line_no, Command* c, std::string* unsupported,
+bool parse_command(const std::string& text, int line_no, Command* c, std::string* unsupported,
                    std::string* error) {
   c->line = line_no;
-  c->text = line;
-  auto tok = split_ws(line);
-  const std::string& w0 = tok[0];
-  auto w = [&](std::size_t k) { return k < tok.size() ? tok[k] : std::string(); };
+  c->text = text;
+  const char* line = text.c_str();
+  const char* rest = nullptr;
+  float v[8];
+  int x = 0, y = 0, w = 0, h = 0;
+  double d[4];
+  char s[32] = {0};
   auto unsup = [&]() {
-    *unsupported = "unsupported command '" + line + "'";
+    *unsupported = "unsupported command '" + text + "'";
     return true;
   };
-  if (w0 == "clear" && tok.size() == 1) {
+  auto probe = [&](bool rgba, bool rect, bool all, bool relative, const float* vals, std::size_t n) {
+    c->kind = CmdKind::Probe;
+    c->rgba = rgba;
+    c->rect = rect;
+    c->all = all;
+    c->relative = relative;
+    c->f.assign(vals, vals + n);
+    return true;
+  };
+  if (lit(line, "clear color ", &rest)) {
+    c->kind = CmdKind::ClearColor;
+    floats(rest, 4, &c->f);
+    return true;
+  }
+  if (lit(line, "clear depth ", &rest)) {
+    c->kind = CmdKind::ClearDepth;
+    floats(rest, 1, &c->f);
+    return true;
+  }
+  if (lit(line, "clear")) {
     c->kind = CmdKind::Clear;
     return true;
   }
-  if (w0 == "clear" && w(1) == "color") {
-    c->kind = CmdKind::ClearColor;
-    return floats(numbers_after(line, 2), 4, &c->f, line, error);
+  if (std::sscanf(line, "clip plane %d %lf %lf %lf %lf", &x, d + 0, d + 1, d + 2, d + 3) == 5) {
+    c->kind = CmdKind::ClipPlane;
+    c->i = {x};
+    c->d.assign(d, d + 4);
+    return true;
   }
-  if (w0 == "draw" && w(1) == "rect") {
+  if (lit(line, "color ", &rest)) {
+    c->kind = CmdKind::Color;
+    floats(rest, 4, &c->f);
+    return true;
+  }
+  if (lit(line, "draw rect tex ") || lit(line, "draw rect ortho patch ") || lit(line, "draw rect patch "))
+    return unsup();
+  if (lit(line, "draw rect ortho ", &rest) || lit(line, "draw rect ", &rest)) {
     c->kind = CmdKind::DrawRect;
-    std::size_t skip = 2;
-    if (w(2) == "ortho") { c->ortho = true; skip = 3; }
-    else if (!w(2).empty() && std::isalpha(static_cast<unsigned char>(w(2)[0]))) return unsup();
-    return floats(numbers_after(line, skip), 4, &c->f, line, error);
+    c->ortho = lit(line, "draw rect ortho ");
+    floats(rest, 4, &c->f);
+    return true;
   }
-  if (w0 == "draw" && w(1) == "arrays") {
-    auto it = draw_modes().find(w(2));
+  if (lit(line, "draw instanced rect") || std::sscanf(line, "draw arrays instanced %31s %d %d %d", s, &x, &y, &w) == 4)
+    return unsup();
+  if (std::sscanf(line, "draw arrays %31s %d %d", s, &x, &y) == 3) {
+    auto it = draw_modes().find(s);
     if (it == draw_modes().end()) {
-      if (w(2).rfind("GL_", 0) == 0 || w(2) == "instanced") return unsup();
-      *error = "bad draw mode '" + w(2) + "' in '" + line + "'";
+      *error = fmt::format("unknown drawing mode \"{}\"", s);
       return false;
     }
     c->kind = CmdKind::DrawArrays;
     c->mode = it->second;
-    std::int64_t first = 0, count = 0;
-    if (tok.size() != 5 || !parse_int(tok[3], &first) || !parse_int(tok[4], &count) ||
-        first < 0 || count < 0) {
-      *error = "'" + line + "': want draw arrays MODE FIRST COUNT";
-      return false;
-    }
-    c->i = {first, count};
+    c->i = {x, y};
     return true;
   }
-  if (w0 == "ortho") {
+  bool dis = lit(line, "disable ", &rest);
+  if (dis || lit(line, "enable ", &rest)) {
+    c->kind = dis ? CmdKind::Disable : CmdKind::Enable;
+    std::string cap = word(rest, &rest);
+    if (!enable_cap(cap, &c->cap)) {
+      *error = "Bad enable/disable enum at: " + cap;
+      return false;
+    }
+    return true;
+  }
+  if (lit(line, "frustum", &rest)) {
+    c->kind = CmdKind::Frustum;
+    floats(rest, 6, &c->f);
+    return true;
+  }
+  if (lit(line, "hint", &rest)) {
+    static const std::map<std::string, GLenum> targets = {
+        {"GL_LINE_SMOOTH_HINT", 0x0C52}, {"GL_POLYGON_SMOOTH_HINT", 0x0C53},
+        {"GL_TEXTURE_COMPRESSION_HINT", 0x84EF}, {"GL_FRAGMENT_SHADER_DERIVATIVE_HINT", 0x8B8B}};
+    static const std::map<std::string, GLenum> modes = {
+        {"GL_FASTEST", 0x1101}, {"GL_NICEST", 0x1102}, {"GL_DONT_CARE", 0x1100}};
+    c->kind = CmdKind::Hint;
+    std::string t = word(rest, &rest), m = word(rest, &rest);
+    auto ti = targets.find(t);
+    auto mi = modes.find(m);
+    if (ti == targets.end() || mi == modes.end()) {
+      *error = "Bad hint at: " + t + " " + m;
+      return false;
+    }
+    c->i = {ti->second, mi->second};
+    return true;
+  }
+  if (std::sscanf(line, "ortho %f %f %f %f", v + 0, v + 1, v + 2, v + 3) == 4) {
     c->kind = CmdKind::Ortho;
-    auto nums = numbers_after(line, 1);
-    if (nums.empty()) return true;
-    return floats(nums, 4, &c->f, line, error);
-  }
-  if (w0 == "uniform") {
-    c->kind = CmdKind::Uniform;
-    c->type = w(1);
-    c->name = w(2);
-    bool integer = false;
-    int n = uniform_arity(c->type, &integer);
-    if (n == 0) {
-      if (tok.size() < 3) { *error = "'" + line + "': want uniform TYPE NAME VALUES"; return false; }
-      return unsup();
-    }
-    if (tok.size() != static_cast<std::size_t>(3 + n)) {
-      *error = fmt::format("'{}': uniform {} takes {} values, got {}", line, c->type, n,
-                           tok.size() < 3 ? 0 : tok.size() - 3);
-      return false;
-    }
-    for (std::size_t k = 3; k < tok.size(); ++k) {
-      if (integer) {
-        std::int64_t v = 0;
-        if (!parse_int(tok[k], &v)) {
-          if (c->type[0] == 'b' && (tok[k] == "true" || tok[k] == "false")) v = tok[k] == "true";
-          else { *error = "bad integer '" + tok[k] + "' in '" + line + "'"; return false; }
-        }
-        c->i.push_back(v);
-      } else {
-        float v = 0;
-        if (!parse_float(tok[k], &v)) { *error = "bad number '" + tok[k] + "' in '" + line + "'"; return false; }
-        c->f.push_back(v);
-      }
-    }
+    c->f.assign(v, v + 4);
     return true;
   }
-  if (w0 == "tolerance") {
+  if (lit(line, "ortho")) {
+    c->kind = CmdKind::Ortho;
+    return true;
+  }
+  if (lit(line, "probe rgba ", &rest)) {
+    std::vector<float> f;
+    floats(rest, 6, &f);
+    return probe(true, false, false, false, f.data(), 6);
+  }
+  if (std::sscanf(line, "relative probe rgba ( %f , %f ) ( %f , %f , %f , %f )", v + 0, v + 1, v + 2,
+                  v + 3, v + 4, v + 5) == 6)
+    return probe(true, false, false, true, v, 6);
+  if (lit(line, "probe rgb ", &rest)) {
+    std::vector<float> f;
+    floats(rest, 5, &f);
+    return probe(false, false, false, false, f.data(), 5);
+  }
+  if (std::sscanf(line, "relative probe rgb ( %f , %f ) ( %f , %f , %f )", v + 0, v + 1, v + 2, v + 3,
+                  v + 4) == 5)
+    return probe(false, false, false, true, v, 5);
+  if (std::sscanf(line, "probe rect rgba ( %d , %d , %d , %d ) ( %f , %f , %f , %f )", &x, &y, &w, &h,
+                  v + 4, v + 5, v + 6, v + 7) == 8) {
+    v[0] = static_cast<float>(x), v[1] = static_cast<float>(y);
+    v[2] = static_cast<float>(w), v[3] = static_cast<float>(h);
+    return probe(true, true, false, false, v, 8);
+  }
+  // Not shader_runner's (it has only the rgba form): shadekit's own, for RGB-only checks.
+  if (std::sscanf(line, "probe rect rgb ( %d , %d , %d , %d ) ( %f , %f , %f )", &x, &y, &w, &h, v + 4,
+                  v + 5, v + 6) == 7) {
+    v[0] = static_cast<float>(x), v[1] = static_cast<float>(y);
+    v[2] = static_cast<float>(w), v[3] = static_cast<float>(h);
+    return probe(false, true, false, false, v, 7);
+  }
+  if (std::sscanf(line, "relative probe rect rgb ( %f , %f , %f , %f ) ( %f , %f , %f )", v + 0, v + 1,
+                  v + 2, v + 3, v + 4, v + 5, v + 6) == 7)
+    return probe(false, true, false, true, v, 7);
+  if (std::sscanf(line, "relative probe rect rgba ( %f , %f , %f , %f ) ( %f , %f , %f , %f )", v + 0,
+                  v + 1, v + 2, v + 3, v + 4, v + 5, v + 6, v + 7) == 8)
+    return probe(true, true, false, true, v, 8);
+  bool warn = lit(line, "probe warn all rgba ", &rest);
+  if (warn || lit(line, "probe all rgba ", &rest)) {
+    std::vector<float> f;
+    floats(rest, 4, &f);
+    probe(true, false, true, false, f.data(), 4);
+    c->warn = warn;
+    return true;
+  }
+  if (lit(line, "probe all rgb", &rest)) {
+    std::vector<float> f;
+    floats(rest, 3, &f);
+    return probe(false, false, true, false, f.data(), 3);
+  }
+  if (lit(line, "tolerance", &rest)) {
     c->kind = CmdKind::Tolerance;
-    auto nums = numbers_after(line, 1);
-    return floats(nums, nums.size() == 1 ? 1 : 4, &c->f, line, error);
-  }
-  if (w0 == "link" && tok.size() == 2 && (w(1) == "error" || w(1) == "success")) {
-    c->kind = w(1) == "error" ? CmdKind::LinkError : CmdKind::LinkSuccess;
+    floats(rest, 4, &c->f);
+    const char* p = rest;
+    float t = 0;
+    while (c->count < 4 && one_float(&p, &t)) ++c->count;
     return true;
   }
-  // probe [all|rect] rgb|rgba ..., relative probe [rect] rgb|rgba ...
-  std::size_t k = 0;
-  if (w0 == "relative") { c->relative = true; k = 1; }
-  if (w(k) == "probe") {
-    ++k;
-    if (w(k) == "all" && !c->relative) { c->all = true; ++k; }
-    else if (w(k) == "rect") { c->rect = true; ++k; }
-    if (w(k) != "rgb" && w(k) != "rgba") return unsup();
-    c->kind = CmdKind::Probe;
-    c->rgba = w(k) == "rgba";
-    std::size_t channels = c->rgba ? 4 : 3;
-    std::size_t coords = c->all ? 0 : c->rect ? 4 : 2;
-    return floats(numbers_after(line, k + 1), coords + channels, &c->f, line, error);
+  if (lit(line, "shade model smooth") || lit(line, "shade model flat")) {
+    c->kind = CmdKind::ShadeModel;
+    c->i = {lit(line, "shade model flat") ? 0x1D00 : 0x1D01};
+    return true;
   }
-  return unsup();
+  if (lit(line, "texture ")) {
+    if (parse_texture(line, c)) return true;
+    return unsup();
+  }
+  if (lit(line, "texparameter ", &rest)) {
+    if (parse_texparameter(rest, c, error)) return true;
+    if (!error->empty()) return false;
+    return unsup();
+  }
+  if (lit(line, "uniform ", &rest)) return parse_uniform(rest, c, unsupported);
+  if (lit(line, "link error")) {
+    c->kind = CmdKind::LinkError;
+    return true;
+  }
+  if (lit(line, "link success")) {
+    c->kind = CmdKind::LinkSuccess;
+    return true;
+  }
+  if (known_unsupported(line)) return unsup();
+  *error = fmt::format("unknown command \"{}\"", text);
+  return false;
 }
 
 }  // namespace sk::piglit::detail

@@ -2,11 +2,15 @@
 // shader_runner does (#version from [require], piglit_vertex at location 0), then runs the
 // [test] commands on a W x H RGBA8 framebuffer.
 #include <fmt/format.h>
+#include <sys/resource.h>
 
+#include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
 #include "gl/framebuffer.h"
+#include "piglit/gl_state.h"
 #include "piglit/probes.h"
 #include "piglit/runner_internal.h"
 
@@ -40,7 +44,7 @@ std::string info_log(const gl::Functions& g, GLuint obj, bool program) {
 class Executor {
  public:
   Executor(const ShaderTest& t, gl::Context& ctx, ShaderTestResult* out)
-      : t_(t), ctx_(ctx), g_(ctx.gl()), out_(out) {}
+      : t_(t), ctx_(ctx), g_(ctx.gl()), out_(out), textures_(ctx) {}
 
   ~Executor() {
     g_.UseProgram(0);
@@ -51,6 +55,7 @@ class Executor {
     g_.DeleteVertexArrays(2, vaos);
     g_.DeleteBuffers(2, bufs);
     g_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    reset_fixed_state(ctx_);
   }
 
   void run() {
@@ -64,12 +69,20 @@ class Executor {
     }
     fb_->bind();
     reset_state();
+    if (t_.rlimit_bytes > 0) {  // piglit_set_rlimit: after the context and framebuffer exist
+      rlimit rl{};
+      if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_max > static_cast<rlim_t>(t_.rlimit_bytes)) {
+        rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(t_.rlimit_bytes);
+        setrlimit(RLIMIT_AS, &rl);
+      }
+    }
     if (!build()) return;
     if (link_ok_ && !t_.vertex_columns.empty() && !setup_vertex_data()) return;
     for (const Command& c : t_.commands) {
       if (!command(c)) return;
     }
-    if (t_.commands.empty() && !link_ok_) fail(0, "Failed to link:\n" + link_log_);
+    // shader_runner: a program that did not link fails unless "link error" expected it.
+    if (!link_ok_ && !link_error_expected_) fail(0, "Failed to link:\n" + link_log_);
     if (out_->message.empty()) out_->verdict = Verdict::Pass;
   }
 
@@ -95,16 +108,10 @@ class Executor {
 
   void reset_state() {
     g_.UseProgram(0);
-    g_.Disable(GL_DEPTH_TEST);
+    reset_fixed_state(ctx_);
     g_.Disable(GL_BLEND);
     g_.ClearColor(0, 0, 0, 0);
     g_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    if (fixed_function()) {
-      g_.MatrixMode(GL_PROJECTION);
-      g_.LoadIdentity();
-      g_.MatrixMode(GL_MODELVIEW);
-      g_.LoadIdentity();
-    }
     g_.GenVertexArrays(1, &rect_vao_);
     g_.GenVertexArrays(1, &data_vao_);
     g_.GenBuffers(1, &rect_vbo_);
@@ -120,8 +127,11 @@ class Executor {
     bool ok = true;
     for (const ShaderSection& s : t_.shaders) {
       std::string text = s.passthrough ? kPassthroughVs : s.text;
-      if (t_.glsl.present && text.rfind("#version ", 0) != 0)
-        text = fmt::format("#version {}{}\n", t_.glsl.num, t_.glsl.es && t_.glsl.num >= 300 ? " es" : "") + text;
+      if (!t_.glsl.present) return fail(s.line, "GLSL version requirement missing");
+      // shader_runner's test is strstr(rest of the file, "#version "); the passthrough
+      // shader is its own string, without one.
+      if (s.passthrough || !s.version_follows)
+        text = fmt::format("#version {}{}\n", t_.glsl.num, t_.glsl.es && t_.glsl.num != 100 ? " es" : "") + text;
       GLuint sh = g_.CreateShader(s.stage);
       const char* src = text.c_str();
       g_.ShaderSource(sh, 1, &src, nullptr);
@@ -220,22 +230,20 @@ class Executor {
     g_.BindBuffer(GL_ARRAY_BUFFER, 0);
   }
 
-  bool ortho(const Command& c) {
-    if (!fixed_function()) return skip(c.line, "'ortho' needs the compatibility profile");
-    float l = 0, r = static_cast<float>(t_.width), b = 0, tp = static_cast<float>(t_.height);
-    if (c.f.size() == 4) { l = c.f[0]; r = c.f[1]; b = c.f[2]; tp = c.f[3]; }
-    const float m[16] = {2 / (r - l), 0, 0, 0, 0, 2 / (tp - b), 0, 0, 0, 0, -1, 0,
-                         -(r + l) / (r - l), -(tp + b) / (tp - b), 0, 1};
-    g_.MatrixMode(GL_PROJECTION);
-    g_.LoadMatrixf(m);
-    g_.MatrixMode(GL_MODELVIEW);
-    g_.LoadIdentity();
+  // A state or texture command's outcome: a failure stops nothing (piglit goes on to the
+  // next line), a skip ends the file.
+  bool step(const Command& c, const Step& st) {
+    if (st.ok) return true;
+    if (st.skip) return skip(c.line, st.message);
+    fail(c.line, st.message);
     return true;
   }
 
   bool uniform(const Command& c) {
     if (!need_program(c)) return false;
-    GLint loc = g_.GetUniformLocation(prog_, c.name.c_str());
+    GLint loc = !c.name.empty() && std::isdigit(static_cast<unsigned char>(c.name[0]))
+                    ? static_cast<GLint>(std::strtol(c.name.c_str(), nullptr, 0))
+                    : g_.GetUniformLocation(prog_, c.name.c_str());
     if (loc < 0) return fail(c.line, fmt::format("cannot get location of uniform \"{}\"", c.name));
     const std::string& t = c.type;
     if (t.rfind("mat", 0) == 0) {
@@ -245,7 +253,7 @@ class Executor {
                      {g_.UniformMatrix3x2fv, g_.UniformMatrix3fv, g_.UniformMatrix3x4fv},
                      {g_.UniformMatrix4x2fv, g_.UniformMatrix4x3fv, g_.UniformMatrix4fv}};
       fns[cols - 2][rows - 2](loc, 1, GL_FALSE, c.f.data());
-    } else if (!c.f.empty()) {
+    } else if (t.rfind("float", 0) == 0 || t.rfind("vec", 0) == 0) {
       PFNGLUNIFORM1FVPROC fns[4] = {g_.Uniform1fv, g_.Uniform2fv, g_.Uniform3fv, g_.Uniform4fv};
       fns[c.f.size() - 1](loc, 1, c.f.data());
     } else if (t[0] == 'u') {
@@ -293,15 +301,23 @@ class Executor {
       color += 2;
     }
     std::string msg = probe_rect(image_, x, y, w, h, color, channels, tol_);
-    if (!msg.empty()) fail(c.line, msg);
+    // "probe warn all rgba": a mismatch is piglit's "warn", which is not a failure.
+    if (!msg.empty() && !c.warn) fail(c.line, msg);
     return true;  // piglit goes on after a failed probe
   }
 
   bool command(const Command& c) {
     switch (c.kind) {
-      case CmdKind::ClearColor: g_.ClearColor(c.f[0], c.f[1], c.f[2], c.f[3]); return true;
-      case CmdKind::Clear:
-        g_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      case CmdKind::ClearColor:
+        g_.ClearColor(c.f[0], c.f[1], c.f[2], c.f[3]);
+        clear_bits_ |= GL_COLOR_BUFFER_BIT;
+        return true;
+      case CmdKind::ClearDepth:
+        if (auto depth = reinterpret_cast<void (*)(double)>(get_proc(ctx_.backend(), "glClearDepth"))) depth(c.f[0]);
+        clear_bits_ |= GL_DEPTH_BUFFER_BIT;
+        return true;
+      case CmdKind::Clear:  // shader_runner clears what "clear color" / "clear depth" named
+        g_.Clear(clear_bits_);
         image_valid_ = false;
         return true;
       case CmdKind::DrawRect: {
@@ -314,20 +330,31 @@ class Executor {
       }
       case CmdKind::DrawArrays:
         if (!need_program(c)) return false;
-        if (t_.vertex_columns.empty()) return fail(c.line, "draw arrays without [vertex data]");
+        // Without [vertex data] shader_runner draws with no attribute arrays (the shader
+        // works from gl_VertexID).
         g_.BindVertexArray(data_vao_);
         g_.DrawArrays(c.mode, static_cast<GLint>(c.i[0]), static_cast<GLsizei>(c.i[1]));
         g_.BindVertexArray(0);
         image_valid_ = false;
         return true;
-      case CmdKind::Ortho: return ortho(c);
+      case CmdKind::Ortho:
+      case CmdKind::Frustum:
+      case CmdKind::Enable:
+      case CmdKind::Disable:
+      case CmdKind::ClipPlane:
+      case CmdKind::ShadeModel:
+      case CmdKind::Hint:
+      case CmdKind::Color: return step(c, apply_state(c, ctx_, t_.width, t_.height));
+      case CmdKind::Texture: return step(c, textures_.make(c));
+      case CmdKind::TexParameter: return step(c, textures_.parameter(c));
       case CmdKind::Uniform: return uniform(c);
       case CmdKind::Probe: return probe(c);
-      case CmdKind::Tolerance:
-        for (int k = 0; k < 4; ++k) tol_[k] = c.f.size() == 1 ? c.f[0] : c.f[static_cast<std::size_t>(k)];
+      case CmdKind::Tolerance:  // parse_floats into piglit_tolerance: the channels given
+        for (int k = 0; k < c.count; ++k) tol_[k] = c.f[static_cast<std::size_t>(k)];
         return true;
       case CmdKind::LinkError:
-        if (link_ok_) fail(c.line, "Failed to get expected link error");
+        link_error_expected_ = true;
+        if (link_ok_) fail(c.line, "shader link error expected, but it was successful!");
         return true;
       case CmdKind::LinkSuccess:
         if (!link_ok_) fail(c.line, "Failed to link:\n" + link_log_);
@@ -342,7 +369,9 @@ class Executor {
   ShaderTestResult* out_;
   std::unique_ptr<gl::Framebuffer> fb_;
   GLuint prog_ = 0, rect_vao_ = 0, data_vao_ = 0, rect_vbo_ = 0, data_vbo_ = 0;
-  bool link_ok_ = false, failed_ = false, image_valid_ = false;
+  bool link_ok_ = false, failed_ = false, image_valid_ = false, link_error_expected_ = false;
+  GLbitfield clear_bits_ = 0;
+  TextureSet textures_;
   std::string link_log_;
   float tol_[4] = {0.01f, 0.01f, 0.01f, 0.01f};
   Image image_;

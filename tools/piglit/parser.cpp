@@ -84,10 +84,14 @@ class Parser {
   Parser(const std::string& path) { r_.test.path = path; }
 
   ParseResult run(const std::string& text) {
-    std::istringstream in(text);
-    std::string raw;
+    text_ = &text;
+    std::size_t pos = 0;
     int n = 0;
-    while (std::getline(in, raw)) {
+    while (pos < text.size()) {
+      std::size_t eol = text.find('\n', pos);
+      std::string raw = text.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
+      next_line_ = eol == std::string::npos ? text.size() : eol + 1;
+      pos = next_line_;
       ++n;
       if (!raw.empty() && raw.back() == '\r') raw.pop_back();
       if (!line(raw, n)) return std::move(r_);
@@ -124,7 +128,7 @@ class Parser {
     std::string t = detail::trim(raw);
     if (t.empty() || t[0] == '#') return true;
     switch (section_) {
-      case Section::None: return error(n, "text before the first section: '" + t + "'");
+      case Section::None: return true;  // shader_runner ignores text before the first section
       case Section::Require: return require(t, n);
       case Section::VertexData: return vertex_data(t, n);
       case Section::Test: return command(t, n);
@@ -145,6 +149,9 @@ class Parser {
       s.stage = name[0] == 'v' ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER;
       s.passthrough = name == "vertex shader passthrough";
       s.line = n;
+      // shader_runner adds "#version" from [require] unless strstr finds "#version " in the
+      // text from this section on (to the end of the file, later sections included).
+      s.version_follows = text_->find("#version ", next_line_) != std::string::npos;
       st.shaders.push_back(s);
       seen_any_shader_ = true;
       section_ = s.passthrough ? Section::Ignored : Section::Shader;
@@ -213,9 +220,18 @@ class Parser {
       st.limits.push_back(l);
       return true;
     }
-    if (tok[0] == "rlimit" || tok[0] == "depthbuffer") return true;  // no effect here
-    skip(n, "unsupported requirement '" + t + "'");
-    return true;
+    if (tok[0] == "rlimit") {  // shader_runner's piglit_set_rlimit: RLIMIT_AS, in bytes
+      std::int64_t v = 0;
+      if (tok.size() != 2 || !detail::parse_int(tok[1], &v) || v <= 0)
+        return error(n, "Invalid rlimit argument at: " + t);
+      st.rlimit_bytes = v;
+      return true;
+    }
+    if (tok[0] == "depthbuffer") return true;  // our framebuffer always has depth
+    static const char* const unsupported[] = {"INT", "SSO", "SEPARABLE", "PROGRAM", "fbsize"};
+    for (const char* u : unsupported)
+      if (tok[0] == u) skip(n, "unsupported requirement '" + t + "'");
+    return true;  // any other line: shader_runner's process_requirement ignores it
   }
 
   bool vertex_data(const std::string& t, int n) {
@@ -287,6 +303,8 @@ class Parser {
   }
 
   ParseResult r_;
+  const std::string* text_ = nullptr;
+  std::size_t next_line_ = 0;  // offset of the line after the current one
   Section section_ = Section::None;
   bool seen_any_shader_ = false;
 };

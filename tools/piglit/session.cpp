@@ -1,11 +1,16 @@
 // One process's contexts (one per API profile, reused across files), the [require] checks
 // against them, and run_shader_test_here.
 #include <fmt/format.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 
@@ -181,6 +186,84 @@ std::string check_requirements(const ShaderTest& t, gl::Context& ctx, int* line)
   return {};
 }
 
+// Requirements, then the commands, on this process's context for the test's API.
+void run_parsed(const ShaderTest& t, const PiglitOptions& o, ShaderTestResult* r) {
+  std::string err;
+  gl::Context* ctx = pool().get(t.api, o, &err);
+  if (!ctx) {
+    r->verdict = Verdict::Skip;
+    r->message = "no GL context for this test: " + err;
+    return;
+  }
+  int line = 0;
+  std::string why = check_requirements(t, *ctx, &line);
+  if (why.empty() && !t.skip_reason.empty()) {
+    why = t.skip_reason;
+    line = t.skip_line;
+  }
+  if (!why.empty()) {
+    r->verdict = Verdict::Skip;
+    r->message = why;
+    r->line = line;
+    return;
+  }
+  detail::execute_shader_test(t, *ctx, r);
+}
+
+bool write_all(int fd, const void* p, std::size_t n) {
+  auto* c = static_cast<const char*>(p);
+  while (n) {
+    ssize_t k = write(fd, c, n);
+    if (k <= 0) return false;
+    c += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+// A test with "rlimit" runs in a child of its own (the limit cannot be lifted again, and it
+// must not starve the files after it). Its death (an allocation the limit refused, a
+// crash) is the test's failure, as piglit's "crash" is.
+void run_limited(const ShaderTest& t, const PiglitOptions& o, ShaderTestResult* r) {
+  int fds[2];
+  if (pipe(fds) != 0) {
+    r->verdict = Verdict::Fail;
+    r->message = "cannot run the rlimit test: pipe failed";
+    return;
+  }
+  std::fflush(nullptr);
+  pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with the watchdogged runner
+    ShaderTestResult cr;
+    run_parsed(t, o, &cr);
+    int head[3] = {static_cast<int>(cr.verdict), cr.line, static_cast<int>(cr.message.size())};
+    bool ok = write_all(fds[1], head, sizeof head) && write_all(fds[1], cr.message.data(), cr.message.size());
+    _exit(ok ? 0 : 3);
+  }
+  close(fds[1]);
+  std::string got;
+  char buf[4096];
+  for (ssize_t k; (k = read(fds[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(k));
+  close(fds[0]);
+  int status = 0;
+  if (pid > 0) waitpid(pid, &status, 0);
+  int head[3];
+  if (pid < 0 || got.size() < sizeof head) {
+    r->verdict = Verdict::Fail;
+    r->message = pid < 0 ? "cannot run the rlimit test: fork failed"
+                 : WIFSIGNALED(status)
+                     ? fmt::format("crashed (signal {}) under rlimit {}", WTERMSIG(status), t.rlimit_bytes)
+                     : fmt::format("crashed (exit {}) under rlimit {}", WEXITSTATUS(status), t.rlimit_bytes);
+    return;
+  }
+  std::memcpy(head, got.data(), sizeof head);
+  r->verdict = static_cast<Verdict>(head[0]);
+  r->line = head[1];
+  r->message = got.substr(sizeof head, static_cast<std::size_t>(head[2]));
+}
+
 }  // namespace
 
 ShaderTestResult run_shader_test_here(const std::filesystem::path& file, const PiglitOptions& o) {
@@ -194,27 +277,10 @@ ShaderTestResult run_shader_test_here(const std::filesystem::path& file, const P
     r.message = p.error;
     auto colon = p.error.find(':', file.string().size());
     if (colon != std::string::npos) r.line = std::atoi(p.error.c_str() + colon + 1);
+  } else if (p.test.rlimit_bytes > 0) {
+    run_limited(p.test, o, &r);
   } else {
-    std::string err;
-    gl::Context* ctx = pool().get(p.test.api, o, &err);
-    if (!ctx) {
-      r.verdict = Verdict::Skip;
-      r.message = "no GL context for this test: " + err;
-    } else {
-      int line = 0;
-      std::string why = check_requirements(p.test, *ctx, &line);
-      if (why.empty() && !p.test.skip_reason.empty()) {
-        why = p.test.skip_reason;
-        line = p.test.skip_line;
-      }
-      if (!why.empty()) {
-        r.verdict = Verdict::Skip;
-        r.message = why;
-        r.line = line;
-      } else {
-        detail::execute_shader_test(p.test, *ctx, &r);
-      }
-    }
+    run_parsed(p.test, o, &r);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

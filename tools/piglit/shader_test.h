@@ -43,26 +43,42 @@ struct ShaderSection {
   std::string text;       // as in the file (no #version added yet)
   int line = 0;           // line of the section header
   bool passthrough = false;
+  bool version_follows = false;  // "#version " somewhere from here to the end of the file
 };
 
 enum class CmdKind {
-  ClearColor, Clear, DrawRect, DrawArrays, Ortho, Uniform, Probe, Tolerance, LinkError,
-  LinkSuccess
+  ClearColor, ClearDepth, Clear, DrawRect, DrawArrays, Ortho, Frustum, Uniform, Probe, Tolerance,
+  LinkError, LinkSuccess, Enable, Disable, ClipPlane, ShadeModel, Hint, Color, Texture,
+  TexParameter
 };
+
+// `texture ...` commands (piglit's generated textures).
+enum class TexKind { Rgbw, Shadow2D, Shadow1D, Checkerboard, Miptree };
 
 struct Command {
   CmdKind kind = CmdKind::Clear;
   int line = 0;
   std::string text;               // the line as written (for messages)
-  std::vector<float> f;           // numbers: colors, rects, ortho planes, float uniforms
-  std::vector<std::int64_t> i;    // int/uint uniform values
+  // Numbers as shader_runner reads them: always as many as the command takes (a value the
+  // line does not give is 0; shader_runner leaves it undefined).
+  std::vector<float> f;           // colors, rects, ortho/frustum planes, float uniforms, tolerance
+  std::vector<std::int64_t> i;    // int/uint uniform values; texture unit, size, level
+  std::vector<double> d;          // ClipPlane: the plane equation
   // DrawRect: ortho = window coordinates. Ortho: f empty = (0, W, 0, H).
   bool ortho = false;
   // Probe: rgba (4 channels) or rgb; rect / all / relative; f = coords then color.
-  bool rgba = false, rect = false, all = false, relative = false;
+  bool rgba = false, rect = false, all = false, relative = false, warn = false;
+  // Tolerance: how many of the four channels the line sets (the rest keep their value).
+  int count = 0;
+  // Enable/Disable: the capability; ClipPlane: i = {plane}; ShadeModel, Hint: enums in i.
+  GLenum cap = 0;
+  // Texture: what to make (i = {unit, width, height[, level]}; Checkerboard: f = two colors).
+  TexKind tex = TexKind::Rgbw;
+  // TexParameter: target, parameter and value (i[0], or f[0] for lod_bias).
+  GLenum target = 0, pname = 0;
   // DrawArrays: mode; f unused, i = {first, count}.
   GLenum mode = 0;
-  // Uniform: GLSL type and name.
+  // Uniform: GLSL type and name (a name that starts with a digit is a location).
   std::string type, name;
 };
 
@@ -79,6 +95,7 @@ struct ShaderTest {
   std::vector<ExtensionReq> extensions;
   std::vector<LimitReq> limits;
   int width = 250, height = 250;
+  std::int64_t rlimit_bytes = 0;  // "rlimit N": the address-space limit the test runs under
   std::vector<ShaderSection> shaders;
   std::vector<VertexColumn> vertex_columns;
   std::vector<std::vector<double>> vertex_rows;  // one per vertex, all columns flattened
