@@ -176,8 +176,13 @@ bool parse_command(const std::string& text, int line_no, Command* c, std::string
     floats(rest, 4, &c->f);
     return true;
   }
-  if (lit(line, "draw rect tex ") || lit(line, "draw rect ortho patch ") || lit(line, "draw rect patch "))
-    return unsup();
+  if (lit(line, "draw rect tex ", &rest)) {
+    c->kind = CmdKind::DrawRect;
+    c->texcoords = true;
+    floats(rest, 8, &c->f);
+    return true;
+  }
+  if (lit(line, "draw rect ortho patch ") || lit(line, "draw rect patch ")) return unsup();
   if (lit(line, "draw rect ortho ", &rest) || lit(line, "draw rect ", &rest)) {
     c->kind = CmdKind::DrawRect;
     c->ortho = lit(line, "draw rect ortho ");

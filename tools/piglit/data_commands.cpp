@@ -26,6 +26,16 @@ bool parse_texture(const char* line, Command* c) {
     c->i = {u, w, h};
     return true;
   }
+  if (std::sscanf(line, "texture rgbw 1D %d", &u) == 1) {
+    c->tex = TexKind::Rgbw1D;
+    c->i = {u, 4, 1};
+    return true;
+  }
+  if (std::sscanf(line, "texture rgbw 3D %d", &u) == 1) {
+    c->tex = TexKind::Rgbw3D;
+    c->i = {u, 2, 2};
+    return true;
+  }
   if (std::sscanf(line, "texture miptree %d", &u) == 1) {
     c->tex = TexKind::Miptree;
     c->i = {u, 8, 8};
@@ -54,7 +64,8 @@ bool parse_texture(const char* line, Command* c) {
 
 // "texparameter TARGET NAME VALUE" for the 2D and 1D targets (shader_runner's tables).
 bool parse_texparameter(const char* rest, Command* c, std::string* error) {
-  static const std::map<std::string, GLenum> targets = {{"1D", 0x0DE0}, {"2D", GL_TEXTURE_2D}};
+  static const std::map<std::string, GLenum> targets = {
+      {"1D", 0x0DE0}, {"2D", GL_TEXTURE_2D}, {"3D", 0x806F}};
   static const std::map<std::string, std::pair<GLenum, std::map<std::string, GLint>>> params = {
       {"compare_func", {0x884D, {{"greater", GL_GREATER}, {"gequal", GL_GEQUAL}, {"less", GL_LESS},
                                  {"lequal", GL_LEQUAL}, {"equal", GL_EQUAL}, {"notequal", GL_NOTEQUAL},
@@ -69,16 +80,25 @@ bool parse_texparameter(const char* rest, Command* c, std::string* error) {
       {"wrap_s", {GL_TEXTURE_WRAP_S, {{"repeat", GL_REPEAT}, {"clamp_to_edge", GL_CLAMP_TO_EDGE}, {"clamp_to_border", 0x812D}}}},
       {"wrap_t", {GL_TEXTURE_WRAP_T, {{"repeat", GL_REPEAT}, {"clamp_to_edge", GL_CLAMP_TO_EDGE}, {"clamp_to_border", 0x812D}}}}};
   c->kind = CmdKind::TexParameter;
-  std::string t = word(rest, &rest), p = word(rest, &rest), v = word(rest, &rest);
+  std::string t = word(rest, &rest), p = word(rest, &rest);
   auto ti = targets.find(t);
+  if (ti == targets.end()) return false;  // caller: a skip
+  c->target = ti->second;
+  // Numeric ones: lod_bias (strtod, glTexParameterf), max_level and base_level (strtol).
+  if (p == "lod_bias" || p == "max_level" || p == "base_level") {
+    c->pname = p == "lod_bias" ? 0x8501 : p == "max_level" ? 0x813D : 0x813C;
+    c->f = {static_cast<float>(std::strtod(rest, nullptr))};
+    c->i = {std::strtol(rest, nullptr, 10)};
+    return true;
+  }
+  std::string v = word(rest, &rest);
   auto pi = params.find(p);
-  if (ti == targets.end() || pi == params.end()) return false;  // caller: a skip
+  if (pi == params.end()) return false;
   auto vi = pi->second.second.find(v);
   if (vi == pi->second.second.end()) {
     *error = fmt::format("Bad {} at: {}", p, v);
     return false;
   }
-  c->target = ti->second;
   c->pname = pi->second.first;
   c->i = {vi->second};
   return true;

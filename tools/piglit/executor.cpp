@@ -218,14 +218,39 @@ class Executor {
     return fail(c.line, "Failed to link:\n" + link_log_);
   }
 
-  void draw_rect(float x, float y, float w, float h) {
-    const float v[16] = {x, y, 0, 1, x + w, y, 0, 1, x, y + h, 0, 1, x + w, y + h, 0, 1};
+  // piglit_draw_rect[_tex]: a triangle strip at attribute 0 (gl_Vertex's alias in the
+  // compatibility profile); texture coordinates at piglit_texcoord's location 1, or through
+  // glTexCoordPointer (gl_MultiTexCoord0) when the program has no piglit_vertex.
+  void draw_rect(float x, float y, float w, float h, const float* tex = nullptr) {
+    float v[24] = {x, y, 0, 1, x + w, y, 0, 1, x, y + h, 0, 1, x + w, y + h, 0, 1};
+    if (tex) {
+      const float t[8] = {tex[0], tex[1], tex[0] + tex[2], tex[1], tex[0], tex[1] + tex[3],
+                          tex[0] + tex[2], tex[1] + tex[3]};
+      std::memcpy(v + 16, t, sizeof t);
+    }
+    using TexCoordPointerFn = void (*)(GLint, GLenum, GLsizei, const void*);
+    using ClientStateFn = void (*)(GLenum);
+    constexpr GLenum kTexCoordArray = 0x8078;
+    auto tex_pointer = reinterpret_cast<TexCoordPointerFn>(get_proc(ctx_.backend(), "glTexCoordPointer"));
+    auto client_off = reinterpret_cast<ClientStateFn>(get_proc(ctx_.backend(), "glDisableClientState"));
+    bool fixed_tex = tex && fixed_function() && g_.GetAttribLocation(prog_, "piglit_vertex") < 0 &&
+                     tex_pointer && client_off && g_.EnableClientState;
     g_.BindVertexArray(rect_vao_);
     g_.BindBuffer(GL_ARRAY_BUFFER, rect_vbo_);
-    g_.BufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STREAM_DRAW);
+    g_.BufferData(GL_ARRAY_BUFFER, tex ? sizeof v : 16 * sizeof(float), v, GL_STREAM_DRAW);
     g_.VertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
     g_.EnableVertexAttribArray(0);
+    const void* tex_offset = reinterpret_cast<const void*>(16 * sizeof(float));
+    if (fixed_tex) {
+      tex_pointer(2, GL_FLOAT, 0, tex_offset);
+      g_.EnableClientState(kTexCoordArray);
+    } else if (tex) {
+      g_.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, tex_offset);
+      g_.EnableVertexAttribArray(1);
+    }
     g_.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    if (fixed_tex) client_off(kTexCoordArray);
+    if (tex && !fixed_tex) g_.DisableVertexAttribArray(1);
     g_.BindVertexArray(0);
     g_.BindBuffer(GL_ARRAY_BUFFER, 0);
   }
@@ -324,7 +349,7 @@ class Executor {
         if (!need_program(c)) return false;
         float W = static_cast<float>(t_.width), H = static_cast<float>(t_.height);
         if (c.ortho) draw_rect(-1 + 2 * c.f[0] / W, -1 + 2 * c.f[1] / H, 2 * c.f[2] / W, 2 * c.f[3] / H);
-        else draw_rect(c.f[0], c.f[1], c.f[2], c.f[3]);
+        else draw_rect(c.f[0], c.f[1], c.f[2], c.f[3], c.texcoords ? c.f.data() + 4 : nullptr);
         image_valid_ = false;
         return true;
       }

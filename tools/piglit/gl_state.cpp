@@ -13,7 +13,8 @@ namespace sk::piglit::detail {
 
 namespace {
 
-constexpr GLenum kClipPlane0 = 0x3000, kMaxClipPlanes = 0x0D32, kTexture1D = 0x0DE0;
+constexpr GLenum kClipPlane0 = 0x3000, kMaxClipPlanes = 0x0D32, kTexture1D = 0x0DE0, kTexture3D = 0x806F;
+constexpr GLenum kWrapR = 0x8072, kLodBias = 0x8501;
 constexpr GLenum kDepthComponent = 0x1902, kCompareMode = 0x884C, kCompareRefToTexture = 0x884E;
 constexpr GLenum kCompareFunc = 0x884D, kClampToBorder = 0x812D, kBorderColor = 0x1004;
 constexpr GLenum kSmooth = 0x1D01, kDontCare = 0x1100;
@@ -25,7 +26,10 @@ using ClipPlaneFn = void (*)(GLenum, const double*);
 using HintFn = void (*)(GLenum, GLenum);
 using Color4fvFn = void (*)(const float*);
 using TexImage1DFn = void (*)(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const void*);
+using TexImage3DFn = void (*)(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum,
+                              const void*);
 using TexParameterfvFn = void (*)(GLenum, GLenum, const float*);
+using TexParameterfFn = void (*)(GLenum, GLenum, float);
 
 template <typename Fn>
 Fn proc(gl::Context& ctx, const char* name) {
@@ -131,6 +135,7 @@ TextureSet::~TextureSet() {
     g.ActiveTexture(GL_TEXTURE0 + unit);
     g.BindTexture(GL_TEXTURE_2D, 0);
     g.BindTexture(kTexture1D, 0);
+    g.BindTexture(kTexture3D, 0);
   }
   g.ActiveTexture(GL_TEXTURE0);
   if (!names_.empty()) g.DeleteTextures(static_cast<GLsizei>(names_.size()), names_.data());
@@ -143,10 +148,11 @@ Step TextureSet::make(const Command& c) {
   g.GetIntegerv(0x8B4D /* MAX_COMBINED_TEXTURE_IMAGE_UNITS */, &units);
   if (unit < 0 || unit >= units || unit >= 32) return Step::failed(fmt::format("Invalid texture index {}", unit));
   if (w <= 0 || h <= 0 || w > 8192 || h > 8192) return Step::failed(fmt::format("bad texture size {}x{}", w, h));
-  bool one_d = c.tex == TexKind::Shadow1D;
-  GLenum target = one_d ? kTexture1D : GL_TEXTURE_2D;
+  bool one_d = c.tex == TexKind::Shadow1D || c.tex == TexKind::Rgbw1D, three_d = c.tex == TexKind::Rgbw3D;
+  GLenum target = one_d ? kTexture1D : three_d ? kTexture3D : GL_TEXTURE_2D;
   auto image_1d = proc<TexImage1DFn>(ctx_, "glTexImage1D");
-  if (one_d && !image_1d) return Step::skipped("1D textures unavailable");
+  auto image_3d = proc<TexImage3DFn>(ctx_, "glTexImage3D");
+  if ((one_d && !image_1d) || (three_d && !image_3d)) return Step::skipped("1D or 3D textures unavailable");
   GLuint tex = 0;
   g.ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
   g.GenTextures(1, &tex);
@@ -173,6 +179,19 @@ Step TextureSet::make(const Command& c) {
       });
       g.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_FLOAT, data.data());
       break;
+    case TexKind::Rgbw1D:    // piglit_rgbw_texture_1d: texels red, green, blue, white
+    case TexKind::Rgbw3D: {  // piglit_rgbw_texture_3d: 2x2x2, r g b w, yellow magenta cyan black
+      static const float img[32] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1,
+                                    1, 1, 0, 1, 1, 0, 1, 1, 0, 1, 1, 1, 0, 0, 0, 1};
+      param(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      param(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      if (three_d) param(kWrapR, GL_CLAMP_TO_EDGE);
+      param(GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      param(GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      if (three_d) image_3d(kTexture3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_FLOAT, img);
+      else image_1d(kTexture1D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_FLOAT, img);
+      break;
+    }
     case TexKind::Miptree: {  // piglit_miptree_texture: 8x8, levels red, green, blue, white
       param(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
       param(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
@@ -222,8 +241,13 @@ Step TextureSet::make(const Command& c) {
 
 Step TextureSet::parameter(const Command& c) {
   const gl::Functions& g = ctx_.gl();
-  if (c.target == kTexture1D && !proc<TexImage1DFn>(ctx_, "glTexImage1D")) return Step::skipped("1D textures unavailable");
-  g.TexParameteri(c.target, c.pname, static_cast<GLint>(c.i[0]));
+  if (c.pname == kLodBias) {
+    auto fn = proc<TexParameterfFn>(ctx_, "glTexParameterf");
+    if (!fn || ctx_.profile() == gl::Profile::ES) return Step::skipped("lod_bias feature is only available in desktop GL");
+    fn(c.target, c.pname, c.f[0]);
+  } else {
+    g.TexParameteri(c.target, c.pname, static_cast<GLint>(c.i[0]));
+  }
   if (GLenum e = g.GetError(); e != GL_NO_ERROR)
     return Step::failed(fmt::format("GL error 0x{:x} at '{}'", e, c.text));
   return {};

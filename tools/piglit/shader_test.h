@@ -53,7 +53,7 @@ enum class CmdKind {
 };
 
 // `texture ...` commands (piglit's generated textures).
-enum class TexKind { Rgbw, Shadow2D, Shadow1D, Checkerboard, Miptree };
+enum class TexKind { Rgbw, Rgbw1D, Rgbw3D, Shadow2D, Shadow1D, Checkerboard, Miptree };
 
 struct Command {
   CmdKind kind = CmdKind::Clear;
@@ -74,12 +74,14 @@ struct Command {
   GLenum cap = 0;
   // Texture: what to make (i = {unit, width, height[, level]}; Checkerboard: f = two colors).
   TexKind tex = TexKind::Rgbw;
-  // TexParameter: target, parameter and value (i[0], or f[0] for lod_bias).
+  // TexParameter: target, parameter and value (i[0]; f[0] for lod_bias, set as a float).
   GLenum target = 0, pname = 0;
   // DrawArrays: mode; f unused, i = {first, count}.
   GLenum mode = 0;
   // Uniform: GLSL type and name (a name that starts with a digit is a location).
   std::string type, name;
+  // DrawRect "draw rect tex": f = x y w h, then the texture rectangle tx ty tw th.
+  bool texcoords = false;
 };
 
 struct VertexColumn {
