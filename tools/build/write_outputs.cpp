@@ -1,7 +1,8 @@
-// write_package: every output rendered in memory first, then each file replaced atomically,
-// so a failed build or a full disk never leaves a half-written output. The files are the
-// ones build/program_outputs.h plans (what `shadekit build --list-outputs` prints). A build
-// with -j N renders the headers and replaces the files on N threads (the same files).
+// write_package: every output rendered in memory first, then the whole set written as one
+// transaction (build/output_folder.h), so a failed build, a full disk, an interrupt or a
+// second build into the same folder never leaves a half-written or mixed output. The files
+// are the ones build/program_outputs.h plans (what `shadekit build --list-outputs` prints).
+// A build with -j N renders the headers and stages the files on N threads (the same files).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "build/output_folder.h"
 #include "build/package_build.h"
 #include "build/program_outputs.h"
 #include "common/source_file.h"
@@ -48,33 +50,6 @@ void for_each_index(int threads, std::size_t count, const std::function<void(std
   for (auto& t : pool) t.join();
 }
 
-// Replaces the files, a folder per thread at a time (a rename takes its folder's lock); all
-// stop at a failure, as the loop on one thread does, and *err is that of the first file that
-// failed, in order.
-bool write_files(const std::vector<std::pair<fs::path, std::string>>& files, int threads, std::string* err) {
-  std::vector<fs::path> dirs;
-  std::vector<std::vector<std::size_t>> groups;  // files per folder, folders as first met
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    fs::path dir = files[i].first.parent_path();
-    auto g = static_cast<std::size_t>(std::find(dirs.begin(), dirs.end(), dir) - dirs.begin());
-    if (g == dirs.size()) dirs.push_back(dir), groups.emplace_back();
-    groups[g].push_back(i);
-  }
-  std::vector<std::string> errors(files.size());
-  std::vector<char> failed(files.size(), 0);
-  std::atomic<bool> stop{false};
-  for_each_index(threads, groups.size(), [&](std::size_t g) {
-    for (std::size_t i : groups[g]) {
-      if (stop) return;
-      if (!write_file_atomic(files[i].first, files[i].second, &errors[i])) failed[i] = 1, stop = true;
-    }
-  });
-  auto first = std::find(failed.begin(), failed.end(), 1);
-  if (first == failed.end()) return true;
-  *err = errors[static_cast<std::size_t>(first - failed.begin())];
-  return false;
-}
-
 }  // namespace
 
 bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile, std::string* err) {
@@ -89,7 +64,7 @@ bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile,
   plan.spirv = std::any_of(b.programs.begin(), b.programs.end(), [](const ProgramBuild& pb) { return !pb.spirv.empty(); });
   plan.outputs = b.outputs;
   plan.depfile = depfile;
-  std::vector<std::pair<fs::path, std::string>> files;
+  OutputFiles files;
   // Per program: every output and every input, for DIR/<program>.d.
   std::map<std::string, std::pair<std::vector<fs::path>, std::set<fs::path>>> per_program;
   std::map<std::string, HeaderInput> headers;
@@ -177,12 +152,7 @@ bool write_package(const PackageBuild& b, const fs::path& out_dir, bool depfile,
       files.emplace_back(program_depfile_output(out_dir, name), rule + "\n");
     }
   }
-  if (b.jobs <= 1) {
-    for (const auto& [path, content] : files)
-      if (!write_file_atomic(path, content, err)) return false;
-    return true;
-  }
-  return write_files(files, b.jobs, err);
+  return write_output_folder(out_dir, files, b.jobs, err);
 }
 
 }  // namespace sk

@@ -1,8 +1,11 @@
 #include "common/source_file.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <system_error>
@@ -122,6 +125,21 @@ std::optional<SourceFile> read_source(const fs::path& path, Diagnostic* err) {
   return f;
 }
 
+int write_new_file(const fs::path& path, std::string_view content) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return errno;
+  int e = 0;
+  for (std::size_t done = 0; done < content.size() && !e;) {
+    ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n > 0) done += static_cast<std::size_t>(n);
+    else if (n < 0 && errno != EINTR) e = errno;
+    else if (n == 0) e = EIO;
+  }
+  if (::close(fd) != 0 && !e && errno != EINTR) e = errno;
+  if (e) ::unlink(path.c_str());
+  return e;
+}
+
 bool write_file_atomic(const fs::path& path, std::string_view content, std::string* err) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
@@ -129,18 +147,17 @@ bool write_file_atomic(const fs::path& path, std::string_view content, std::stri
     *err = fmt::format("{}: cannot create the folder: {}", display_path(path), ec.message());
     return false;
   }
-  fs::path tmp = path;
-  tmp += fmt::format(".tmp{}", static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp, ec);
-      *err = fmt::format("{}: cannot write the file", display_path(path));
-      return false;
-    }
+  static std::atomic<unsigned> serial{0};
+  fs::path tmp;
+  int e = EEXIST;
+  for (int attempt = 0; attempt < 16 && e == EEXIST; ++attempt) {  // a leftover of a killed process
+    tmp = path;
+    tmp += fmt::format(".tmp{}-{}", static_cast<long>(::getpid()), serial++);
+    e = write_new_file(tmp, content);
+  }
+  if (e) {
+    *err = fmt::format("{}: cannot write the file: {}", display_path(path), std::generic_category().message(e));
+    return false;
   }
   fs::rename(tmp, path, ec);
   if (ec) {

@@ -34,8 +34,14 @@ std::optional<SourceFile> read_source(const std::filesystem::path& path, Diagnos
 // Checks text already in memory the same way (used by read_source and for stdin/tests).
 bool check_source_text(std::string& text, const std::string& display, Diagnostic* err);
 
+// Creates path (which must not exist: O_EXCL) with content, mode 0666 less the umask. Returns 0,
+// or the errno of the failure (ENOSPC, EFBIG, EROFS...) with nothing left at path.
+int write_new_file(const std::filesystem::path& path, std::string_view content);
+
 // Writes content to path through a temporary file in the same folder and a rename, so a
-// reader never sees a partial file. Creates parent folders. Returns false with *err set.
+// reader never sees a partial file. Creates parent folders. Returns false with *err set
+// ("PATH: cannot write the file: REASON"). For a set of files that must change together
+// (shadekit build's output folder) see build/output_folder.h.
 bool write_file_atomic(const std::filesystem::path& path, std::string_view content,
                        std::string* err);
 

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "bench/timing_child.h"
+#include "build/output_folder.h"
 #include "run/function_eval.h"
 #include "scene/report.h"
 
@@ -243,7 +244,7 @@ bool write_scene(const SceneBuild& b, const fs::path& out, std::string* err) {
     *err = "the scene build has errors: nothing was written";
     return false;
   }
-  std::vector<std::pair<fs::path, std::string>> files;
+  OutputFiles files;
   for (const auto& p : b.programs) {
     fs::path dir = out / p.build.target.name();
     for (std::size_t s = 0; s < p.build.stages.size(); ++s) {
@@ -259,9 +260,7 @@ bool write_scene(const SceneBuild& b, const fs::path& out, std::string* err) {
   files.emplace_back(out / "scene-manifest.json", scene_manifest_json(b));
   files.emplace_back(out / "scene-report.md", report_markdown(b));
   files.emplace_back(out / ".shadekit-cache/figures.json", b.cache_json);
-  for (const auto& [path, content] : files)
-    if (!write_file_atomic(path, content, err)) return false;
-  return true;
+  return write_output_folder(out, files, 1, err);  // one transaction, as shadekit build's
 }
 
 }  // namespace sk
