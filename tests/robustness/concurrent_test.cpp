@@ -2,7 +2,6 @@
 // (never a mix of the two), both exiting 0, or one with a clear "busy" when the other holds
 // the folder longer than SHADEKIT_LOCK_TIMEOUT. Also: builds of different programs at once
 // (what a CMake build runs) keep both, and the staging folder of a killed build is removed.
-// Two targets of the bundled package (80 files, a fraction of a second a build): many runs.
 #include <gtest/gtest.h>
 
 #include <sys/file.h>
@@ -17,8 +16,8 @@ class Concurrent : public ::testing::Test {
  protected:
   void SetUp() override {
     out = t / "out";
-    a = rb::build_args(out, {"-D", "SK_MAX_LIGHTS=3", "--target", "330", "--target", "300es"});
-    b = rb::build_args(out, {"--target", "330", "--target", "300es"});
+    a = rb::build_args(out, {"-D", "SK_MAX_LIGHTS=3"});
+    b = rb::build_args(out);
     files = rb::planned(b);
     ASSERT_EQ(rb::planned(a), files);  // the same files, other bytes
     reset();
@@ -53,7 +52,7 @@ class Concurrent : public ::testing::Test {
 };
 
 TEST_F(Concurrent, TwoBuildsAtOnceEndWithOneCompleteOutput) {
-  const int offsets_ms[] = {0, 0, 2, 10, 40};
+  const int offsets_ms[] = {0, 0, 1, 5, 20, 60};
   for (std::size_t i = 0; i < std::size(offsets_ms); ++i) {
     SCOPED_TRACE("second build after " + std::to_string(offsets_ms[i]) + " ms");
     reset();
@@ -178,13 +177,13 @@ TEST_F(Concurrent, ProgramsBuiltAtOnceIntoOneFolderAreAllKept) {
   const std::vector<std::string> programs = {"lambert", "toon", "gouraud", "uber"};
   std::error_code ec;
   fs::remove_all(out, ec);
-  for (const auto& p : programs) ASSERT_TRUE(rb::run({rb::build_args(out, {"--program", p, "--target", "330"})}).exited(0));
+  for (const auto& p : programs) ASSERT_TRUE(rb::run({rb::build_args(out, {"--program", p})}).exited(0));
   const rb::Snapshot sequential = rb::snapshot(out);
   for (int round = 0; round < 2; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     fs::remove_all(out, ec);
     std::vector<rb::Child> children;
-    for (const auto& p : programs) children.push_back(rb::start({rb::build_args(out, {"--program", p, "--target", "330"})}));
+    for (const auto& p : programs) children.push_back(rb::start({rb::build_args(out, {"--program", p})}));
     for (auto& c : children) {
       rb::Outcome o = rb::finish(c);
       EXPECT_TRUE(o.exited(0)) << o.describe();

@@ -29,7 +29,7 @@ class FailingWrites : public ::testing::Test {
     out = root / "out";
     args = rb::build_args(out);
     files = rb::planned(args);
-    ASSERT_GT(files.size(), 100u);
+    ASSERT_GE(files.size(), 80u);
     rb::make_old_output(out, files);
     old = rb::snapshot(out);
   }
@@ -127,24 +127,24 @@ TEST_F(FailingWrites, ReadOnlyFolder) {
 }
 
 TEST_F(FailingWrites, ReadOnlySubfolder) {
-  // out/450 a read-only bind mount of itself: same file system, another mount, so its files
+  // out/330 a read-only bind mount of itself: same file system, another mount, so its files
   // are staged beside them (a rename cannot cross mounts), and that fails before anything
   // changes anywhere in the folder.
   std::string why;
   if (!tmpfs("size=16m", &why)) GTEST_SKIP() << "no mounts here (" << why << ")";
   use(mnt);
-  fs::path sub = out / "450";
+  fs::path sub = out / "330";
   ASSERT_EQ(::mount(sub.c_str(), sub.c_str(), nullptr, MS_BIND, nullptr), 0) << std::strerror(errno);
   mounts.push_back(sub);
   ASSERT_EQ(::mount(nullptr, sub.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr), 0) << std::strerror(errno);
   rb::Outcome o = rb::run({args});
   expect_refused(o, "Read-only file system");
-  EXPECT_NE(o.output.find(out.string() + "/450/"), std::string::npos) << o.output;
-  // And writable again, the same build goes through (staged beside the files in out/450).
+  EXPECT_NE(o.output.find(out.string() + "/330/"), std::string::npos) << o.output;
+  // And writable again, the same build goes through (staged beside the files in out/330).
   ASSERT_EQ(::mount(nullptr, sub.c_str(), nullptr, MS_REMOUNT | MS_BIND, nullptr), 0) << std::strerror(errno);
   rb::Outcome ok = rb::run({args});
   EXPECT_TRUE(ok.exited(0)) << ok.describe();
-  EXPECT_EQ(rb::snapshot(out).at("450/lambert.vert").substr(0, 9), "#version ");
+  EXPECT_EQ(rb::snapshot(out).at("330/lambert.vert").substr(0, 9), "#version ");
   EXPECT_EQ(rb::extra_entries(parent, {"out"}), std::vector<std::string>{});
   for (const auto& [rel, bytes] : rb::snapshot(out)) EXPECT_EQ(rel.find(".shadekit-"), std::string::npos) << rel;
 }

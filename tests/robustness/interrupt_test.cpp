@@ -17,14 +17,14 @@ class Interrupt : public ::testing::Test {
     out = t / "out";
     args = rb::build_args(out);
     files = rb::planned(args);
-    ASSERT_GT(files.size(), 100u);
+    ASSERT_GE(files.size(), 80u);
     rb::make_old_output(out, files);
     old = rb::snapshot(out);
     rb::Outcome o = rb::run({args});
     ASSERT_TRUE(o.exited(0)) << o.describe();
     complete = rb::snapshot(out);
     ASSERT_NE(complete, old);
-    for (const char* user : {"README.user", "notes/keep.txt", "450/user-shader.frag"})
+    for (const char* user : {"README.user", "notes/keep.txt", "330/user-shader.frag"})
       ASSERT_EQ(complete.at(user), old.at(user)) << "the build changed the user's " << user;
   }
 
@@ -93,7 +93,7 @@ TEST_F(Interrupt, IntoANewFolder) {
   fs::remove_all(out, ec);
   ASSERT_TRUE(rb::run({args}).exited(0));
   const rb::Snapshot fresh = rb::snapshot(out);
-  for (const char* point : {"stage:0", "stage:100"}) {
+  for (const char* point : {"stage:0", "stage:60"}) {
     SCOPED_TRACE(point);
     fs::remove_all(out, ec);
     rb::Outcome o = signal_at(point, SIGINT);

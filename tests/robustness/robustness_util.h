@@ -176,11 +176,13 @@ inline int error_lines(const std::string& output) {
   return n;
 }
 
-// A package for these tests: the bundled one (5 programs, 5 targets) with depfiles,
-// glslang only, so a build takes well under a second and writes 195 files.
+// A build for these tests: the bundled package (5 programs, with headers, reflection and
+// depfiles) on two targets, glslang only: 80 files (1.2 MB) in about 0.1 s (RelWithDebInfo),
+// so that many runs fit the sanitized -O0 tree too.
 inline std::vector<std::string> build_args(const fs::path& out, const std::vector<std::string>& more = {}) {
-  std::vector<std::string> a = {"build", "--manifest", (fs::path(ft::source_dir()) / "manifest.toml").string(), "--out",
-                                out.string(), "--no-mesa", "--depfile", "-j", "2"};
+  std::vector<std::string> a = {"build", "--manifest", (fs::path(ft::source_dir()) / "manifest.toml").string(),
+                                "--out", out.string(), "--no-mesa", "--depfile", "-j", "2",
+                                "--target", "330", "--target", "300es"};
   a.insert(a.end(), more.begin(), more.end());
   return a;
 }
@@ -216,7 +218,7 @@ inline void make_old_output(const fs::path& out, const std::vector<fs::path>& fi
   }
   write_file(out / "README.user", "the user's own file\n");
   write_file(out / "notes" / "keep.txt", "kept\n");
-  write_file(out / "450" / "user-shader.frag", "// not shadekit's\n");
+  write_file(out / "330" / "user-shader.frag", "// not shadekit's\n");
 }
 
 }  // namespace rb
