@@ -18,8 +18,10 @@ PACKAGES=(
 # Only the test suite needs these: clang++ compiles the generated C++ headers beside g++,
 # Debian's python3-jsonschema checks the reflection JSON against its schema, and Chromium
 # compiles the ES variants in WebGL 1 and WebGL 2 (ANGLE on SwiftShader); the example engine
-# (examples/engine) opens its GLFW window on Xvfb.
-TEST_PACKAGES=(clang python3-jsonschema chromium dpkg-dev file libglfw3-dev xvfb xauth)  # dpkg-dev, file: cpack -G DEB (dpkg-shlibdeps; file finds the ELF files)
+# (examples/engine) opens its GLFW window on Xvfb; Debian's piglit holds the .shader_test
+# files of the piglit fixed set (tests/piglit/fixed_set.tsv; 34 MB download).
+TEST_PACKAGES=(clang python3-jsonschema chromium dpkg-dev file libglfw3-dev xvfb xauth piglit)  # dpkg-dev, file: cpack -G DEB (dpkg-shlibdeps; file finds the ELF files)
+TEST_PACKAGES+=(libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes: the fuzz step (docs/fuzzing.md)
 [ "${1:-build}" = "test" ] && PACKAGES+=("${TEST_PACKAGES[@]}")
 
 missing=()
@@ -65,12 +67,16 @@ case "$MODE" in
     status=0
     # Chromium was installed above: a browser test that cannot start it fails, not skips.
     export SHADEKIT_REQUIRE_BROWSER=1
+    # Likewise piglit: the fixed set of its files fails rather than skips without them.
+    export SHADEKIT_REQUIRE_PIGLIT=1
     # Likewise Xvfb and GLFW: the example engine's window check fails rather than skips.
     export SHADEKIT_REQUIRE_DISPLAY=1
     echo "== tests (RelWithDebInfo)"
     (cd build && ctest --output-on-failure -j "$JOBS") || status=1
     echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
     (cd build-asan && ctest --output-on-failure -j "$JOBS") || status=1
+    echo "== fuzz (libFuzzer on every parser, briefly; docs/fuzzing.md)"
+    tests/fuzz/ci.sh || status=1
     exit $status
     ;;
   *)

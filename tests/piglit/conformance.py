@@ -110,6 +110,11 @@ def run_ours_chunk(runner, chunk):
     return out, time.monotonic() - t0
 
 
+def verdict_class(v):
+    """piglit's verdict in shadekit's terms: a crash (or a timeout) is a failure."""
+    return "fail" if v in ("crash", "timeout") else v
+
+
 def skip_reason_key(msg):
     """'(line 12) unsupported command 'frustum ...'' -> 'command frustum'."""
     msg = re.sub(r"^\(line \d+\) ", "", msg)
@@ -155,6 +160,7 @@ def main():
     skips = collections.Counter()
     skip_groups = collections.defaultdict(collections.Counter)
     dis = []
+    crash_as_fail = []
     for f in files:
         g = group_of(f, a.root)
         r = rows.setdefault(g, [0, 0, 0, 0])
@@ -167,24 +173,28 @@ def main():
             skip_groups[g][k] += 1
             continue
         r[1] += 1
-        if v == pig[f][0]:
+        if v == verdict_class(pig[f][0]):
             r[3] += 1
         else:
             dis.append((f, pig[f][0], v, msg))
+        if v == "fail" and pig[f][0] != "fail" and verdict_class(pig[f][0]) == "fail":
+            crash_as_fail.append(os.path.relpath(f, a.root))
     tot = [sum(r[k] for r in rows.values()) for k in range(4)]
     lines = ["| directory | files | run | skipped (why) | agree |", "|---|---|---|---|---|"]
     for g, r in rows.items():
         why = ", ".join(f"{k} {n}" for k, n in skip_groups[g].most_common(3))
         lines.append(f"| {g} | {r[0]} | {r[1]} | {r[2]}{' (' + why + ')' if why else ''} | {r[3]} |")
     lines.append(f"| **all** | **{tot[0]}** | **{tot[1]}** | **{tot[2]}** | **{tot[3]}** |")
-    both = sum(1 for f in files if ours[f][0] != "skip" and pig[f][0] not in ("skip",))
-    agree_both = sum(1 for f in files if ours[f][0] != "skip" and ours[f][0] == pig[f][0])
+    both = sum(1 for f in files if ours[f][0] != "skip" and pig[f][0] != "skip")
+    agree_both = sum(1 for f in files if ours[f][0] != "skip" and ours[f][0] == verdict_class(pig[f][0]))
     pv = collections.Counter(v for v, _ in pig.values())
     summary = [
         f"files: {tot[0]}; piglit: " + ", ".join(f"{k} {n}" for k, n in sorted(pv.items())),
         f"coverage (files shadekit runs): {tot[1]}/{tot[0]} = {100.0 * tot[1] / max(tot[0], 1):.2f}%",
         f"agreement (files shadekit runs): {tot[3]}/{tot[1]} = {100.0 * tot[3] / max(tot[1], 1):.2f}%",
         f"agreement (files both run, piglit not skip): {agree_both}/{both} = {100.0 * agree_both / max(both, 1):.2f}%",
+        f"piglit crashed and shadekit failed (counted as agreeing): {len(crash_as_fail)}"
+        + "".join(f"\n    {c}" for c in crash_as_fail),
         f"time: shader_runner {piglit_s:.1f} s ({1000 * piglit_s / max(len(files), 1):.1f} ms/file, "
         f"one process per file), piglit_run {ours_s:.1f} s ({1000 * ours_s / max(len(files), 1):.1f} ms/file, "
         f"{CHUNK} files per process, {a.jobs} at a time): {piglit_s / max(ours_s, 1e-9):.1f}x",
