@@ -14,6 +14,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -51,7 +52,10 @@ bool parse_int(const std::string& tok, std::int64_t* out) {
   if ((neg ? s[1] == '0' && (s[2] == 'x' || s[2] == 'X') : s[0] == '0' && (s[1] == 'x' || s[1] == 'X'))) {
     unsigned long long u = std::strtoull(neg ? s + 1 : s, &end, 16);
     if (*end || errno) return false;
-    *out = neg ? -static_cast<std::int64_t>(u) : static_cast<std::int64_t>(u);
+    // The bit pattern of a 64-bit value; negated, only magnitudes up to 2^63 exist.
+    constexpr unsigned long long kMin = 1ull << 63;
+    if (neg && u > kMin) return false;
+    *out = !neg ? static_cast<std::int64_t>(u) : u == kMin ? INT64_MIN : -static_cast<std::int64_t>(u);
     return true;
   }
   long long v = std::strtoll(s, &end, 10);

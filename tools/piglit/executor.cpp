@@ -295,6 +295,12 @@ class Executor {
     return true;
   }
 
+  // A probe coordinate as shader_runner's (int) cast, kept in int's range (a NaN is 0).
+  static int pixel(float v) {
+    if (!(v > -1e9f)) return v != v ? 0 : -1000000000;
+    return v < 1e9f ? static_cast<int>(v) : 1000000000;
+  }
+
   bool probe(const Command& c) {
     if (!image_valid_) {
       if (!fb_->read_rgba8(image_.rgba)) return fail(c.line, "glReadPixels failed");
@@ -308,19 +314,19 @@ class Executor {
     const float* color = c.f.data();
     if (c.rect) {
       if (c.relative) {
-        x = static_cast<int>(c.f[0] * W); y = static_cast<int>(c.f[1] * H);
-        w = static_cast<int>(c.f[2] * W); h = static_cast<int>(c.f[3] * H);
+        x = pixel(c.f[0] * W); y = pixel(c.f[1] * H);
+        w = pixel(c.f[2] * W); h = pixel(c.f[3] * H);
       } else {
-        x = static_cast<int>(c.f[0]); y = static_cast<int>(c.f[1]);
-        w = static_cast<int>(c.f[2]); h = static_cast<int>(c.f[3]);
+        x = pixel(c.f[0]); y = pixel(c.f[1]);
+        w = pixel(c.f[2]); h = pixel(c.f[3]);
       }
       color += 4;
     } else if (!c.all) {
       if (c.relative) {
-        x = std::min(static_cast<int>(c.f[0] * W), W - 1);
-        y = std::min(static_cast<int>(c.f[1] * H), H - 1);
+        x = std::min(pixel(c.f[0] * W), W - 1);
+        y = std::min(pixel(c.f[1] * H), H - 1);
       } else {
-        x = static_cast<int>(c.f[0]); y = static_cast<int>(c.f[1]);
+        x = pixel(c.f[0]); y = pixel(c.f[1]);
       }
       w = h = 1;
       color += 2;
@@ -357,6 +363,11 @@ class Executor {
         if (!need_program(c)) return false;
         // Without [vertex data] shader_runner draws with no attribute arrays (the shader
         // works from gl_VertexID).
+        if (c.i[0] < 0) return fail(c.line, "draw arrays 'first' must be >= 0");
+        if (c.i[1] <= 0) return fail(c.line, "draw arrays 'count' must be > 0");
+        if (!t_.vertex_rows.empty() && (static_cast<std::size_t>(c.i[0]) >= t_.vertex_rows.size() ||
+                                        static_cast<std::size_t>(c.i[1]) > t_.vertex_rows.size() - static_cast<std::size_t>(c.i[0])))
+          return fail(c.line, fmt::format("draw arrays cannot draw beyond {}", t_.vertex_rows.size()));
         g_.BindVertexArray(data_vao_);
         g_.DrawArrays(c.mode, static_cast<GLint>(c.i[0]), static_cast<GLsizei>(c.i[1]));
         g_.BindVertexArray(0);

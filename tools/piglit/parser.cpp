@@ -55,6 +55,9 @@ bool parse_version(const std::string& s, bool glsl, int* num) {
   if (dot == std::string::npos || dot == 0 || dot + 1 >= s.size()) return false;
   for (std::size_t k = 0; k < s.size(); ++k)
     if (k != dot && !std::isdigit(static_cast<unsigned char>(s[k]))) return false;
+  // Versions are "1.10", "4.60", "3.2": a part of more than 3 digits is not one (and its
+  // atoi would overflow).
+  if (dot > 3 || s.size() - dot - 1 > 3) return false;
   int major = std::atoi(s.substr(0, dot).c_str());
   std::string minor_s = s.substr(dot + 1);
   int minor = std::atoi(minor_s.c_str());
