@@ -16,6 +16,7 @@
 #include "common/toml_input.h"
 #include "scene/report.h"
 #include "validate/mesa_check.h"
+#include "web/web_page.h"
 #include "watch/build_watch.h"
 
 namespace sk::cli {
@@ -38,6 +39,7 @@ struct BuildArgs {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // -j
   bool watch = false;  // --watch: rebuild what an edit affects until interrupted (watch/build_watch.h)
   bool list_outputs = false;  // --list-outputs: print the files the build would write, build nothing
+  std::string web;  // --web DIR: the viewer page of the ES variants (web/web_page.h) instead of --out
 };
 
 // The manifest with only the --program ones (in its order); a name it lacks is a usage error.
@@ -210,6 +212,11 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
                 "aside), the working folder and the options (docs/cmake.md)")
       ->excludes(sc)
       ->excludes(wa);
+  CLI::Option* web = cmd->add_option("--web", args->web,
+                                     "Write the viewer page of the 100es and 300es variants into this folder instead "
+                                     "of the build outputs (docs/web-viewer.md)");
+  web->excludes(sc)->excludes(wa)->excludes("--list-outputs")->excludes("--target")->excludes(st)->excludes(ub)
+      ->excludes(hd)->excludes(vk)->excludes(rf)->excludes("--depfile")->excludes("--spirv");
   cmd->callback([args, &common, exit_code] {
     if (!args->scene.empty()) {
       SceneBuildOptions so;
@@ -248,6 +255,12 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       *exit_code = input_error ? 2 : wrote ? exit_code_for(sb.diags) : 1;
       return;
     }
+    if (!args->web.empty()) {
+      // The page's variants: loose uniforms (WebGL 1 has no blocks), the full stages, nothing else.
+      args->targets = {"100es", "300es"};
+      args->outputs_off.uniform_blocks = args->outputs_off.strip = args->outputs_off.reflection = true;
+      args->outputs_off.header = args->outputs_off.vulkan = true;
+    }
     Manifest m = load_selected(*args);
     BuildOptions o = build_options(*args, m);
     if (args->list_outputs) {
@@ -262,7 +275,16 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
     if (args->watch) install_stop_signals();  // before anything is written
     PackageBuild b = build_package(m, o);
     std::string err;
-    bool wrote = b.ok() && write_package(b, args->out, args->depfile, &err);
+    bool wrote = false;
+    if (!args->web.empty()) {
+      OutputFiles files;
+      wrote = b.ok() && web_viewer_files(b, m, &files, &err);
+      for (auto& f : files) f.first = fs::path(args->web) / f.first;
+      wrote = wrote && write_output_folder(args->web, files, 1, &err);
+    } else {
+      wrote = b.ok() && write_package(b, args->out, args->depfile, &err);
+    }
+    const std::string written = args->web.empty() ? args->out : args->web;
     if (b.ok() && !wrote) b.diags.push_back({"", 0, 0, Severity::Error, err, "output"});
     const auto& targets = o.targets.empty() ? m.targets : o.targets;
     if (common.format == Format::Json) {
@@ -288,7 +310,7 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
       print_table(b, targets, mesa != nullptr);
       if (b.ok() && b.outputs.strip) print_sizes(b);
       if (mesa && !b.mesa_renderer.empty()) std::cout << "Mesa: " << b.mesa_renderer << "\n";
-      std::cout << (wrote ? fmt::format("wrote {}/\n", args->out)
+      std::cout << (wrote ? fmt::format("wrote {}/{}\n", written, args->web.empty() ? "" : "index.html")
                           : std::string("nothing written (errors above)\n"));
     }
     *exit_code = wrote ? exit_code_for(b.diags) : 1;

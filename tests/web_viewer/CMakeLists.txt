@@ -1,0 +1,20 @@
+# The web viewer page (shadekit build --web, docs/web-viewer.md) in headless Chromium: pixels
+# against shadekit render for every model in WebGL 1 and 2, and a planted error's location.
+# Driven by tests/browser/run_webgl_check.sh; skipped (77) without Chromium unless
+# SHADEKIT_REQUIRE_BROWSER=1. See README.md.
+add_executable(viewer_check viewer_check.cpp)
+target_include_directories(viewer_check SYSTEM PRIVATE /usr/include)
+target_link_libraries(viewer_check PRIVATE nlohmann_json::nlohmann_json)
+
+foreach(kind pixels plant)
+  set(extra "")
+  if(kind STREQUAL "plant")
+    set(extra --plant)
+  endif()
+  add_test(NAME web_viewer_${kind}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh --checker $<TARGET_FILE:viewer_check>
+                   --shadekit $<TARGET_FILE:shadekit> --manifest ${PROJECT_SOURCE_DIR}/manifest.toml
+                   --driver ${PROJECT_SOURCE_DIR}/tests/browser/run_webgl_check.sh ${extra})
+  set_tests_properties(web_viewer_${kind} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2
+                                                     LABELS browser)
+endforeach()
