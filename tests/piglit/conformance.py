@@ -51,9 +51,16 @@ def group_of(path, root):
     return "/".join(rel[: i + 2]) if len(rel) > i + 2 else "/".join(rel[: i + 1])
 
 
+CACHE_DIR = None  # --ours-cache: piglit_run's Mesa shader cache, empty at the start of the run
+
+
 def env():
     e = dict(os.environ)
-    e["MESA_SHADER_CACHE_DISABLE"] = "true"  # both runners compile every shader afresh
+    if CACHE_DIR:
+        e.pop("MESA_SHADER_CACHE_DISABLE", None)
+        e["MESA_SHADER_CACHE_DIR"] = CACHE_DIR
+    else:
+        e["MESA_SHADER_CACHE_DISABLE"] = "true"  # both runners compile every shader afresh
     e["PIGLIT_PLATFORM"] = "surfaceless_egl"
     return e
 
@@ -70,10 +77,10 @@ def run_piglit_one(sr, f):
     return f, v, time.monotonic() - t0
 
 
-def piglit_verdicts(files, root, cache, jobs):
+def piglit_verdicts(files, root, cache, jobs, refresh):
     version = piglit_version()
     have = {}
-    if os.path.exists(cache):
+    if os.path.exists(cache) and not refresh:
         with open(cache) as fh:
             head = fh.readline().rstrip("\n")
             if head == "# piglit " + version:
@@ -135,6 +142,11 @@ def main():
     ap.add_argument("--seed", type=int, default=1234)
     ap.add_argument("--markdown", help="also write the table as Markdown to this file")
     ap.add_argument("--root", default=PIGLIT_ROOT)
+    ap.add_argument("--refresh-piglit", action="store_true",
+                    help="run shader_runner again (verdicts and times) instead of reading the cache")
+    ap.add_argument("--ours-cache", action="store_true",
+                    help="piglit_run with a Mesa shader cache that starts empty (shared by the run's "
+                         "files, deleted after); shader_runner always runs without one")
     a = ap.parse_args()
     runner = os.path.join(a.build, "tests", "piglit", "piglit_run")
     if not os.access(runner, os.X_OK):
@@ -145,8 +157,11 @@ def main():
     if a.sample:
         random.seed(a.seed)
         files = sorted(random.sample(files, min(a.sample, len(files))))
-    pig = piglit_verdicts(files, a.root, os.path.join(a.build, "piglit-verdicts.tsv"), a.jobs)
+    pig = piglit_verdicts(files, a.root, os.path.join(a.build, "piglit-verdicts.tsv"), a.jobs, a.refresh_piglit)
 
+    global CACHE_DIR
+    tmp_cache = tempfile.TemporaryDirectory(prefix="sk-conformance-cache-") if a.ours_cache else None
+    CACHE_DIR = tmp_cache.name if tmp_cache else None
     t0 = time.monotonic()
     ours = {}
     chunks = [files[i:i + CHUNK] for i in range(0, len(files), CHUNK)]
@@ -154,6 +169,9 @@ def main():
         for out, _ in ex.map(lambda c: run_ours_chunk(runner, c), chunks):
             ours.update(out)
     ours_s = time.monotonic() - t0
+    CACHE_DIR = None
+    if tmp_cache:
+        tmp_cache.cleanup()
     piglit_s = sum(s for _, s in pig.values())
 
     rows = collections.OrderedDict()
@@ -197,7 +215,9 @@ def main():
         + "".join(f"\n    {c}" for c in crash_as_fail),
         f"time: shader_runner {piglit_s:.1f} s ({1000 * piglit_s / max(len(files), 1):.1f} ms/file, "
         f"one process per file), piglit_run {ours_s:.1f} s ({1000 * ours_s / max(len(files), 1):.1f} ms/file, "
-        f"{CHUNK} files per process, {a.jobs} at a time): {piglit_s / max(ours_s, 1e-9):.1f}x",
+        f"{CHUNK} files per process, {a.jobs} at a time"
+        f"{', a shader cache that starts empty' if a.ours_cache else ', no shader cache'}): "
+        f"{piglit_s / max(ours_s, 1e-9):.1f}x",
     ]
     print("\n".join(lines))
     print()
