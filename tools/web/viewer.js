@@ -143,6 +143,92 @@
     return p;
   }
 
+  // The scene's light, material and transforms as the mirrored sk_ uniforms (render/
+  // shading_state.cpp), the sliders' values and the model selectors. scale multiplies the
+  // material's diffuse and specular colours; ambient false leaves out every ambient term; mvp,
+  // when given, replaces projection x modelview.
+  function setUniforms(gl, prog, s, mv, proj, nm, scale, ambient, mvp) {
+    const U = name => gl.getUniformLocation(prog, name);
+    const f4 = (name, x) => { const l = U(name); if (l) gl.uniform4fv(l, x); };
+    const f1 = (name, x) => { const l = U(name); if (l) gl.uniform1f(l, x); };
+    const L = s.light, hv = [L[0], L[1], L[2] + 1], hn = Math.hypot(hv[0], hv[1], hv[2]);
+    const a = ambient ? 1 : 0;
+    f4('sk_LightSource[0].ambient', [0.05 * a, 0.05 * a, 0.05 * a, 1]);
+    f4('sk_LightSource[0].diffuse', [1, 1, 1, 1]);
+    f4('sk_LightSource[0].specular', [1, 1, 1, 1]);
+    f4('sk_LightSource[0].position', [L[0], L[1], L[2], 0]);
+    f4('sk_LightSource[0].halfVector', [hv[0] / hn, hv[1] / hn, hv[2] / hn, 0]);
+    f4('sk_FrontMaterial.emission', [0, 0, 0, 1]);
+    f4('sk_FrontMaterial.ambient', [0.2 * a, 0.2 * a, 0.2 * a, 1]);
+    f4('sk_FrontMaterial.diffuse', [0.8 * scale, 0.45 * scale, 0.3 * scale, 1]);
+    f4('sk_FrontMaterial.specular', [0.6 * scale, 0.6 * scale, 0.6 * scale, 1]);
+    f1('sk_FrontMaterial.shininess', s.shininess);
+    f4('sk_LightModel.ambient', [0.1 * a, 0.1 * a, 0.1 * a, 1]);
+    const mat = (name, x, n) => { const l = U(name); if (l) gl['uniformMatrix' + n + 'fv'](l, false, x); };
+    mat('sk_ModelViewMatrix', mv, 4);
+    mat('sk_ProjectionMatrix', proj, 4);
+    mat('sk_ModelViewProjectionMatrix', mvp || mul(proj, mv), 4);
+    mat('sk_NormalMatrix', nm, 3);
+    f1('sk_roughness', s.roughness); f1('sk_F0', s.F0); f1('sk_nu', s.nu); f1('sk_nv', s.nv);
+    const i1 = (name, x) => { const l = U(name); if (l) gl.uniform1i(l, x); };
+    i1('sk_diffuse_model', s.diffuse); i1('sk_specular_model', s.specular);
+  }
+
+  // The polar plot: the program's reflected radiance in the plane of incidence, for the light
+  // at the angle theta_i of the current light direction from the view axis, over view angles
+  // -89..89 degrees, with N = (0, 0, 1). Each sample is one pixel drawn by the program itself:
+  // the modelview maps every vertex to the eye-space point 3 V (so the shader's V is V), the
+  // projection is the identity over a one-pixel viewport. No ambient terms; the material's
+  // colours divided by LOBE_SCALE so that highlights up to LOBE_SCALE are not clipped at 1.
+  const LOBE_SAMPLES = 90, LOBE_SCALE = 8;
+  function lobe(gl, s) {
+    const prog = s.prog;
+    const L = s.light, ti = Math.min(Math.acos(Math.max(-1, Math.min(1, L[2] / Math.hypot(L[0], L[1], L[2])))), 89 * Math.PI / 180);
+    const ls = Object.assign({}, s, { light: [Math.sin(ti), 0, Math.cos(ti)] });
+    if (!gl.lobeQuad) {
+      gl.lobeQuad = gl.createBuffer();
+      gl.bindBuffer(gl.ARRAY_BUFFER, gl.lobeQuad);
+      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0]), gl.STATIC_DRAW);
+    }
+    gl.useProgram(prog);
+    gl.disable(gl.DEPTH_TEST);
+    const va = gl.getAttribLocation(prog, 'sk_Vertex'), na = gl.getAttribLocation(prog, 'sk_Normal');
+    gl.bindBuffer(gl.ARRAY_BUFFER, gl.lobeQuad);
+    if (va >= 0) { gl.enableVertexAttribArray(va); gl.vertexAttribPointer(va, 3, gl.FLOAT, false, 0, 0); }
+    if (na >= 0) { gl.disableVertexAttribArray(na); gl.vertexAttrib3f(na, 0, 0, 1); }
+    const nm = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]), values = [];
+    for (let k = 0; k < LOBE_SAMPLES; ++k) {
+      const to = (-89 + 178 * k / (LOBE_SAMPLES - 1)) * Math.PI / 180;
+      const mv = new Float32Array(16);
+      mv[12] = -3 * Math.sin(to); mv[14] = -3 * Math.cos(to); mv[15] = 1;
+      setUniforms(gl, prog, ls, mv, identity(), nm, 1 / LOBE_SCALE, false, identity());
+      gl.viewport(k, 0, 1, 1);
+      gl.drawArrays(gl.TRIANGLES, 0, 6);
+    }
+    const px = new Uint8Array(LOBE_SAMPLES * 4);
+    gl.readPixels(0, 0, LOBE_SAMPLES, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    for (let k = 0; k < LOBE_SAMPLES; ++k)
+      values.push(LOBE_SCALE * (px[4 * k] + px[4 * k + 1] + px[4 * k + 2]) / (3 * 255));
+    gl.enable(gl.DEPTH_TEST);
+    return { thetaI: ti, values: values };
+  }
+  function plotLobe(canvas, l) {
+    const c = canvas.getContext('2d'), w = canvas.width, h = canvas.height, ox = w / 2, oy = h - 20, R = Math.min(w / 2, h) - 30;
+    c.fillStyle = '#111'; c.fillRect(0, 0, w, h);
+    c.strokeStyle = '#444'; c.beginPath(); c.arc(ox, oy, R, Math.PI, 2 * Math.PI); c.moveTo(ox - R, oy); c.lineTo(ox + R, oy); c.stroke();
+    const peak = Math.max(1e-6, ...l.values);
+    const ray = (t, r) => [ox + r * R * Math.sin(t), oy - r * R * Math.cos(t)];
+    c.strokeStyle = '#ff8'; c.beginPath(); c.moveTo(ox, oy); c.lineTo(...ray(l.thetaI, 1)); c.stroke();
+    c.strokeStyle = '#6cf'; c.lineWidth = 2; c.beginPath();
+    l.values.forEach((v, k) => {
+      const p = ray((-89 + 178 * k / (l.values.length - 1)) * Math.PI / 180, v / peak);
+      if (k) c.lineTo(...p); else c.moveTo(...p);
+    });
+    c.stroke(); c.lineWidth = 1;
+    c.fillStyle = '#ddd'; c.font = '12px sans-serif';
+    c.fillText('light at ' + (l.thetaI * 180 / Math.PI).toFixed(0) + '\u00b0 (yellow); radiance over view angle, peak ' + peak.toFixed(2), 8, 14);
+  }
+
   // The settings of one picture: s = {program, webgl, mesh, diffuse, specular, roughness,
   // shininess, nu, nv, F0, light: [x, y, z]}. Draws into gl's canvas; returns the errors.
   const PROGRAMS = new Map();
@@ -159,6 +245,7 @@
     }
     const prog = entry[key].program;
     if (!prog) return entry[key].errors;
+    s.prog = prog;
     const m = mesh(s.mesh);
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     const turn = mul(rotation(s.pitch !== undefined ? s.pitch : m.pitch, 0), rotation(s.yaw || 0, 1));
@@ -166,29 +253,7 @@
     const mv = mul(view, mul(turn, m.model));
     const proj = perspective(40, w / h, Math.max(0.05, 3.2 - 1.5), 3.2 + 1.5);
     gl.useProgram(prog);
-    const U = name => gl.getUniformLocation(prog, name);
-    const f4 = (name, x) => { const l = U(name); if (l) gl.uniform4fv(l, x); };
-    const f1 = (name, x) => { const l = U(name); if (l) gl.uniform1f(l, x); };
-    const L = s.light, hv = [L[0], L[1], L[2] + 1], hn = Math.hypot(hv[0], hv[1], hv[2]);
-    f4('sk_LightSource[0].ambient', [0.05, 0.05, 0.05, 1]);
-    f4('sk_LightSource[0].diffuse', [1, 1, 1, 1]);
-    f4('sk_LightSource[0].specular', [1, 1, 1, 1]);
-    f4('sk_LightSource[0].position', [L[0], L[1], L[2], 0]);
-    f4('sk_LightSource[0].halfVector', [hv[0] / hn, hv[1] / hn, hv[2] / hn, 0]);
-    f4('sk_FrontMaterial.emission', [0, 0, 0, 1]);
-    f4('sk_FrontMaterial.ambient', [0.2, 0.2, 0.2, 1]);
-    f4('sk_FrontMaterial.diffuse', [0.8, 0.45, 0.3, 1]);
-    f4('sk_FrontMaterial.specular', [0.6, 0.6, 0.6, 1]);
-    f1('sk_FrontMaterial.shininess', s.shininess);
-    f4('sk_LightModel.ambient', [0.1, 0.1, 0.1, 1]);
-    const mat = (name, x, n) => { const l = U(name); if (l) gl['uniformMatrix' + n + 'fv'](l, false, x); };
-    mat('sk_ModelViewMatrix', mv, 4);
-    mat('sk_ProjectionMatrix', proj, 4);
-    mat('sk_ModelViewProjectionMatrix', mul(proj, mv), 4);
-    mat('sk_NormalMatrix', normalMatrix(mv), 3);
-    f1('sk_roughness', s.roughness); f1('sk_F0', s.F0); f1('sk_nu', s.nu); f1('sk_nv', s.nv);
-    const i1 = (name, x) => { const l = U(name); if (l) gl.uniform1i(l, x); };
-    i1('sk_diffuse_model', s.diffuse); i1('sk_specular_model', s.specular);
+    setUniforms(gl, prog, s, mv, proj, normalMatrix(mv), 1, true);
     if (!m.buffers) m.buffers = new Map();
     if (!m.buffers.has(gl)) {
       const mk = (target, data) => { const b = gl.createBuffer(); gl.bindBuffer(target, b); gl.bufferData(target, data, gl.STATIC_DRAW); return b; };
@@ -288,6 +353,7 @@
       $('errors').textContent = errors.length ? s.program + ' (' + (s.webgl === 1 ? '100es' : '300es') + '):\n' + errors.join('\n') : '';
       $('context').textContent = g.gl.getParameter(g.gl.VERSION);
       canvas.getContext('2d').drawImage(g.canvas, 0, 0);
+      if (!errors.length) plotLobe($('plot'), lobe(g.gl, s));
     }
     document.querySelectorAll('select, input').forEach(e => e.addEventListener('input', update));
     let dragging = false;
