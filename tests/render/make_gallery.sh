@@ -94,6 +94,8 @@ section
   echo "0.05, material diffuse (0.8, 0.45, 0.3), specular 0.6, ambient 0.2, shininess 32; uniforms the"
   echo "command does not set keep the render defaults (docs/render.md). Regenerate with"
   echo "\`tests/render/make_gallery.sh [path/to/shadekit]\`; each picture's command is listed under it."
+  echo
+  echo "The same models in a browser, in WebGL 1 and 2 with sliders: [the web viewer](web-viewer.md) ([screenshot](web-viewer.png))."
   cat "$MD"
 } > docs/gallery.md
 du -ch "$OUT"/*.png | tail -1
