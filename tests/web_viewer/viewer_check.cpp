@@ -58,6 +58,10 @@ constexpr int kInsideOutliers = 8;
 constexpr const char* kPlantModule = "glsl/shadekit/blinn_phong.glsl";
 constexpr const char* kPlantLine = "vec3 e = H - g.N;";
 constexpr const char* kPlantWith = "vec3 e = H - sk_planted_undeclared;";
+constexpr const char* kDiffuse[] = {"SK_DIFFUSE_LAMBERT", "SK_DIFFUSE_OREN_NAYAR", "SK_DIFFUSE_ASHIKHMIN_SHIRLEY",
+                                    "SK_DIFFUSE_TOON"};
+constexpr const char* kSpecular[] = {"SK_SPECULAR_NONE",  "SK_SPECULAR_PHONG", "SK_SPECULAR_BLINN_PHONG",
+                                     "SK_SPECULAR_ASHIKHMIN_SHIRLEY", "SK_SPECULAR_WARD", "SK_SPECULAR_COOK_TORRANCE"};
 
 std::optional<std::string> read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -85,19 +89,22 @@ json make_case(const std::string& name, const std::string& program, int webgl) {
           {"light", {0.5, 0.7, 1.0}}};
 }
 
-// `shadekit render` arguments for a case (the program's own uniforms only: render refuses
-// a name the program lacks).
-std::string render_args(const json& c, bool uber, const fs::path& ref) {
+// `shadekit render` arguments for a case: the uniforms that frag declares only (render refuses
+// a name the program lacks); a specialized case renders the uber-program with its two defines.
+std::string render_args(const json& c, const std::string& frag, const fs::path& ref) {
   std::ostringstream a;
   auto num = [](const json& v) { return v.dump(); };
   a << "--program " << c["program"].get<std::string>() << " --target " << (c["webgl"] == 1 ? "100es" : "300es")
     << " --mesh " << c["mesh"].get<std::string>() << " --size " << kSize << "x" << kSize << " --samples 0"
     << " --shininess " << num(c["shininess"]) << " --light-position " << num(c["light"][0]) << ","
     << num(c["light"][1]) << "," << num(c["light"][2]) << ",0";
-  if (uber)
-    a << " --uniform sk_diffuse_model=" << num(c["diffuse"]) << " --uniform sk_specular_model=" << num(c["specular"])
-      << " --uniform sk_roughness=" << num(c["roughness"]) << " --uniform sk_F0=" << num(c["F0"])
-      << " --uniform sk_nu=" << num(c["nu"]) << " --uniform sk_nv=" << num(c["nv"]);
+  if (c.value("specialized", false))
+    a << " -D SK_DIFFUSE=" << kDiffuse[c["diffuse"].get<int>()] << " -D SK_SPECULAR=" << kSpecular[c["specular"].get<int>()];
+  const std::pair<const char*, const char*> uniforms[] = {{"sk_diffuse_model", "diffuse"}, {"sk_specular_model", "specular"},
+                                                          {"sk_roughness", "roughness"},   {"sk_F0", "F0"},
+                                                          {"sk_nu", "nu"},                 {"sk_nv", "nv"}};
+  for (const auto& [u, key] : uniforms)
+    if (frag.find(std::string(" ") + u + ";") != std::string::npos) a << " --uniform " << u << "=" << num(c[key]);
   a << " -o " << (ref / (c["name"].get<std::string>() + ".png")).string();
   return a.str();
 }
@@ -149,9 +156,24 @@ int plan(const fs::path& web, const fs::path& ref, bool plant) {
           list.push_back(t);
         }
       }
+      // The specialized twin of each uber case on the sphere (the page's toggle): its own
+      // program, built with SK_DIFFUSE and SK_SPECULAR defined.
+      if (uber) {
+        const std::size_t n = list.size();
+        for (std::size_t i = 0; i < n; ++i)
+          if (list[i]["mesh"] == "sphere") {
+            json c = list[i];
+            c["name"] = c["name"].get<std::string>() + "-specialized";
+            c["specialized"] = true;
+            list.push_back(c);
+          }
+      }
+      const std::string target = webgl == 1 ? "100es" : "300es";
       for (auto& c : list) {
         c["ref"] = (ref / (c["name"].get<std::string>() + ".png")).string();
-        lines.push_back(render_args(c, uber, ref));
+        const std::string sname = name + "@" + c["diffuse"].dump() + "-" + c["specular"].dump();
+        const json& stages = c.value("specialized", false) ? v["specializations"].at(sname) : p;
+        lines.push_back(render_args(c, stages.at(target).at("frag").get<std::string>(), ref));
         cases.push_back(c);
       }
     }

@@ -278,7 +278,13 @@ void add_build(CLI::App& app, Common& common, int* exit_code) {
     bool wrote = false;
     if (!args->web.empty()) {
       OutputFiles files;
-      wrote = b.ok() && web_viewer_files(b, m, &files, &err);
+      // Each uber-program's diffuse x specular pairs as specialized programs, for the page's toggle.
+      PackageBuild sp;
+      if (b.ok()) {
+        sp = build_package(web_specializations(b, m), o);
+        b.diags.insert(b.diags.end(), sp.diags.begin(), sp.diags.end());
+      }
+      wrote = b.ok() && web_viewer_files(b, m, &sp, &files, &err);
       for (auto& f : files) f.first = fs::path(args->web) / f.first;
       wrote = wrote && write_output_folder(args->web, files, 1, &err);
     } else {

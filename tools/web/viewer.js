@@ -234,9 +234,13 @@
   const PROGRAMS = new Map();
   function draw(gl, s) {
     const target = s.webgl === 1 ? '100es' : '300es';
-    const v = DATA.programs[s.program] && DATA.programs[s.program][target];
-    if (!v) return ['no program ' + s.program + ' for ' + target];
-    const key = s.program + '/' + target;
+    // s.specialized: the uber-program's specialization for the chosen pair ("<program>@<d>-<s>",
+    // SK_DIFFUSE / SK_SPECULAR defined at build time) instead of the uber-program itself.
+    const name = s.specialized ? s.program + '@' + s.diffuse + '-' + s.specular : s.program;
+    const table = s.specialized ? DATA.specializations : DATA.programs;
+    const v = table[name] && table[name][target];
+    if (!v) return ['no program ' + name + ' for ' + target];
+    const key = name + '/' + target;
     let entry = PROGRAMS.get(gl) || {};
     PROGRAMS.set(gl, entry);
     if (!(key in entry)) {
@@ -335,9 +339,13 @@
       s.shininess = Number($('shininess').value);
       s.nu = logSlider('nu'); s.nv = logSlider('nv');
       s.F0 = $('f0_ms').checked ? -1 : Number($('f0').value);
-      const spec = DATA.programs[s.program].specialized;
+      const spec = DATA.programs[s.program].specialized, pairs = DATA.programs[s.program].specializations;
       $('diffuse').disabled = $('specular').disabled = !!spec;
-      $('program_note').textContent = spec ? 'specialized: ' + spec : 'uber-program: models chosen by uniforms';
+      $('specialize').disabled = !pairs;
+      s.specialized = !!pairs && $('specialize').checked;
+      $('program_note').textContent = spec ? 'specialized: ' + spec
+        : s.specialized ? 'specialized program ' + s.program + '@' + s.diffuse + '-' + s.specular + ' (SK_DIFFUSE, SK_SPECULAR defined)'
+        : 'uber-program: models chosen by uniforms';
       $('values').textContent = 'roughness ' + s.roughness.toFixed(2) + '  shininess ' + s.shininess +
         '  nu ' + s.nu + '  nv ' + s.nv + '  F0 ' + (s.F0 < 0 ? 'M_s' : s.F0.toFixed(2)) +
         '  light (' + s.light.map(x => x.toFixed(2)).join(', ') + ')';
@@ -350,7 +358,7 @@
       const g = gls[key];
       if (!g.gl) { $('errors').textContent = 'this browser has no WebGL ' + s.webgl; return; }
       const errors = draw(g.gl, s);
-      $('errors').textContent = errors.length ? s.program + ' (' + (s.webgl === 1 ? '100es' : '300es') + '):\n' + errors.join('\n') : '';
+      $('errors').textContent = errors.length ? s.program + (s.specialized ? '@' + s.diffuse + '-' + s.specular : '') + ' (' + (s.webgl === 1 ? '100es' : '300es') + '):\n' + errors.join('\n') : '';
       $('context').textContent = g.gl.getParameter(g.gl.VERSION);
       canvas.getContext('2d').drawImage(g.canvas, 0, 0);
       if (!errors.length) plotLobe($('plot'), lobe(g.gl, s));

@@ -20,30 +20,72 @@ std::string specialization(const ProgramSpec* spec, const std::string& frag_text
   return d.empty() ? "program " + name + " (its own model)" : d;
 }
 
+constexpr const char* kDiffuse[] = {"SK_DIFFUSE_LAMBERT", "SK_DIFFUSE_OREN_NAYAR", "SK_DIFFUSE_ASHIKHMIN_SHIRLEY",
+                                    "SK_DIFFUSE_TOON"};
+constexpr const char* kSpecular[] = {"SK_SPECULAR_NONE",  "SK_SPECULAR_PHONG", "SK_SPECULAR_BLINN_PHONG",
+                                     "SK_SPECULAR_ASHIKHMIN_SHIRLEY", "SK_SPECULAR_WARD", "SK_SPECULAR_COOK_TORRANCE"};
+
+bool is_uber(const ProgramBuild& pb) {
+  for (const auto& v : pb.stages)
+    if (v.stage == Stage::Fragment && v.text.find("int sk_diffuse_model;") != std::string::npos) return true;
+  return false;
+}
+
+// One program's stages for the page.
+bool stages_json(const ProgramBuild& pb, nlohmann::ordered_json* out, std::string* err) {
+  const Variant* vert = nullptr;
+  const Variant* frag = nullptr;
+  for (const auto& v : pb.stages) (v.stage == Stage::Vertex ? vert : frag) = &v;
+  if (!vert || !frag) {
+    *err = fmt::format("--web: program '{}' has no vertex and fragment stage for {}", pb.program, pb.target.name());
+    return false;
+  }
+  *out = {{"vert", vert->text},
+          {"frag", frag->text},
+          {"vert_map", nlohmann::ordered_json::parse(vert->map.to_json(pb.program + ".vert"))},
+          {"frag_map", nlohmann::ordered_json::parse(frag->map.to_json(pb.program + ".frag"))}};
+  return true;
+}
+
+bool es_target(const ProgramBuild& pb) { return pb.target.name() == "100es" || pb.target.name() == "300es"; }
+
 }  // namespace
 
-bool web_viewer_files(const PackageBuild& b, const Manifest& m, OutputFiles* files, std::string* err) {
+Manifest web_specializations(const PackageBuild& b, const Manifest& m) {
+  Manifest out = m;
+  out.programs.clear();
+  for (const auto& p : m.programs) {
+    bool uber = false;
+    for (const auto& pb : b.programs) uber = uber || (pb.program == p.name && es_target(pb) && is_uber(pb));
+    if (!uber) continue;
+    for (int d = 0; d < 4; ++d)
+      for (int s = 0; s < 6; ++s) {
+        ProgramSpec q = p;
+        q.name = fmt::format("{}@{}-{}", p.name, d, s);
+        q.defines.push_back({"SK_DIFFUSE", kDiffuse[d]});
+        q.defines.push_back({"SK_SPECULAR", kSpecular[s]});
+        out.programs.push_back(std::move(q));
+      }
+  }
+  return out;
+}
+
+bool web_viewer_files(const PackageBuild& b, const Manifest& m, const PackageBuild* specialized, OutputFiles* files,
+                      std::string* err) {
   nlohmann::ordered_json programs = nlohmann::ordered_json::object();
   std::map<std::string, int> es_targets;  // program -> how many of 100es/300es it has
   for (const auto& pb : b.programs) {
     const std::string t = pb.target.name();
     if (t != "100es" && t != "300es") continue;
-    const Variant* vert = nullptr;
-    const Variant* frag = nullptr;
-    for (const auto& v : pb.stages) (v.stage == Stage::Vertex ? vert : frag) = &v;
-    if (!vert || !frag) {
-      *err = fmt::format("--web: program '{}' has no vertex and fragment stage for {}", pb.program, t);
-      return false;
-    }
     const ProgramSpec* spec = nullptr;
     for (const auto& p : m.programs)
       if (p.name == pb.program) spec = &p;
     nlohmann::ordered_json& entry = programs[pb.program];
-    entry["specialized"] = specialization(spec, frag->text, pb.program);
-    entry[t] = {{"vert", vert->text},
-                {"frag", frag->text},
-                {"vert_map", nlohmann::ordered_json::parse(vert->map.to_json(pb.program + ".vert"))},
-                {"frag_map", nlohmann::ordered_json::parse(frag->map.to_json(pb.program + ".frag"))}};
+    std::string frag_text;
+    for (const auto& v : pb.stages)
+      if (v.stage == Stage::Fragment) frag_text = v.text;
+    entry["specialized"] = specialization(spec, frag_text, pb.program);
+    if (!stages_json(pb, &entry[t], err)) return false;
     ++es_targets[pb.program];
   }
   if (programs.empty()) {
@@ -55,7 +97,19 @@ bool web_viewer_files(const PackageBuild& b, const Manifest& m, OutputFiles* fil
       *err = fmt::format("--web: program '{}' is not built for both 100es and 300es", name);
       return false;
     }
-  nlohmann::ordered_json data = {{"package", m.name}, {"programs", programs}};
+  // The specializations: "<program>@<d>-<s>" -> stages, and each uber-program's list of them.
+  nlohmann::ordered_json special = nlohmann::ordered_json::object();
+  if (specialized)
+    for (const auto& pb : specialized->programs) {
+      if (!es_target(pb)) continue;
+      if (!stages_json(pb, &special[pb.program][pb.target.name()], err)) return false;
+      const std::string base = pb.program.substr(0, pb.program.rfind('@'));
+      if (programs.contains(base)) {
+        auto& list = programs[base]["specializations"];
+        if (list.empty() || list.back() != pb.program) list.push_back(pb.program);
+      }
+    }
+  nlohmann::ordered_json data = {{"package", m.name}, {"programs", programs}, {"specializations", special}};
   std::string js = "// Generated by shadekit build --web (docs/web-viewer.md). Do not edit.\n"
                    "window.SHADEKIT_VARIANTS = " + data.dump(1) + ";\n";
   files->push_back({"index.html", kWebViewerHtml});

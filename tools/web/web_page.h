@@ -12,7 +12,15 @@ namespace sk {
 
 // The page's files (paths relative to the page's folder) for a build of m that has both the 100es and the 300es target. False with
 // *err (one line) when a program lacks one of them. The bytes depend on the build alone.
-bool web_viewer_files(const PackageBuild& b, const Manifest& m, OutputFiles* files, std::string* err);
+// `specialized` (may be null): the build of web_specializations(b, m), whose programs the page
+// offers for each uber-program's diffuse x specular pair.
+bool web_viewer_files(const PackageBuild& b, const Manifest& m, const PackageBuild* specialized, OutputFiles* files,
+                      std::string* err);
+
+// For every uber-program of b (its fragment stage reads the selector uniforms), one program per
+// diffuse x specular pair: the same sources with SK_DIFFUSE and SK_SPECULAR defined, named
+// "<program>@<diffuse>-<specular>" (the selectors' numbers). m's other programs are left out.
+Manifest web_specializations(const PackageBuild& b, const Manifest& m);
 
 // The embedded page parts (web_assets.cpp, generated from viewer.html and viewer.js).
 extern const char* const kWebViewerHtml;
