@@ -18,3 +18,8 @@ foreach(kind pixels plant)
   set_tests_properties(web_viewer_${kind} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2
                                                      LABELS browser)
 endforeach()
+
+# The page's build alone (no browser): deterministic, nothing remote, errors and no half output.
+add_test(NAME web_viewer_build
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_build_test.sh $<TARGET_FILE:shadekit> ${PROJECT_SOURCE_DIR})
+set_tests_properties(web_viewer_build PROPERTIES TIMEOUT 300 PROCESSORS 2)
