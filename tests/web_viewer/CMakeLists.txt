@@ -1,7 +1,7 @@
 # The web viewer page (shadekit build --web, docs/web-viewer.md) in headless Chromium: pixels
 # against shadekit render for every model in WebGL 1 and 2, and a planted error's location.
 # Driven by tests/browser/run_webgl_check.sh; skipped (77) without Chromium unless
-# SHADEKIT_REQUIRE_BROWSER=1. See README.md.
+# SHADEKIT_REQUIRE_BROWSER=1. See docs/web-viewer.md, "Tests".
 add_executable(viewer_check viewer_check.cpp)
 target_include_directories(viewer_check SYSTEM PRIVATE /usr/include)
 target_link_libraries(viewer_check PRIVATE nlohmann_json::nlohmann_json)

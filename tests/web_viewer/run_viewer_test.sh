@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The web viewer page (shadekit build --web) in headless Chromium, through the browser check's
-# driver (tests/browser/run_webgl_check.sh --checker viewer_check --dir WEBDIR): see README.md.
+# driver (tests/browser/run_webgl_check.sh --checker viewer_check --dir WEBDIR): see
+# docs/web-viewer.md, "Tests".
 #
 #   run_viewer_test.sh --checker VIEWER_CHECK --shadekit SHADEKIT --manifest MANIFEST
 #                      --driver RUN_WEBGL_CHECK [--plant]

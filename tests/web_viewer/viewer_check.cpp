@@ -1,5 +1,5 @@
 // viewer_check: the test side of the web viewer page (shadekit build --web, docs/web-viewer.md),
-// a checker for tests/browser/run_webgl_check.sh --checker ... --dir WEBDIR (see README.md).
+// a checker for tests/browser/run_webgl_check.sh --checker ... --dir WEBDIR (docs/web-viewer.md, "Tests").
 //
 //   viewer_check plan WEBDIR REFDIR [--plant]
 //       writes REFDIR/cases.json (the pictures the page is asked for) and prints, one case a
