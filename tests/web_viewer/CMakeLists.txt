@@ -6,10 +6,10 @@ add_executable(viewer_check viewer_check.cpp)
 target_include_directories(viewer_check SYSTEM PRIVATE /usr/include)
 target_link_libraries(viewer_check PRIVATE nlohmann_json::nlohmann_json)
 
-foreach(kind pixels plant)
+foreach(kind pixels plant ui)
   set(extra "")
-  if(kind STREQUAL "plant")
-    set(extra --plant)
+  if(NOT kind STREQUAL "pixels")
+    set(extra --${kind})
   endif()
   add_test(NAME web_viewer_${kind}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh --checker $<TARGET_FILE:viewer_check>

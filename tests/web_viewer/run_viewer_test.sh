@@ -4,12 +4,13 @@
 # docs/web-viewer.md, "Tests".
 #
 #   run_viewer_test.sh --checker VIEWER_CHECK --shadekit SHADEKIT --manifest MANIFEST
-#                      --driver RUN_WEBGL_CHECK [--plant]
+#                      --driver RUN_WEBGL_CHECK [--plant | --ui]
 #
 # Builds the page into a temporary folder; without --plant renders each case's reference with
 # `shadekit render` (OSMesa's llvmpipe, the default backend) and compares the page's pixels with
 # it; with --plant swaps a broken line into a module's code in the page and checks where the
-# page says the error is. Exit status: run_webgl_check.sh's (0, 1, or 77 without Chromium).
+# page says the error is; with --ui opens the interactive page as it is and checks that it drew
+# in WebGL 2 with no error. Exit status: run_webgl_check.sh's (0, 1, or 77 without Chromium).
 set -uo pipefail
 checker="" shadekit="" manifest="" driver="" plant=""
 while (($#)); do
@@ -19,6 +20,7 @@ while (($#)); do
     --manifest) manifest=$2; shift 2 ;;
     --driver) driver=$2; shift 2 ;;
     --plant) plant=--plant; shift ;;
+    --ui) plant=--ui; shift ;;
     *) echo "run_viewer_test.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done

@@ -109,8 +109,12 @@ std::string render_args(const json& c, const std::string& frag, const fs::path& 
   return a.str();
 }
 
-int plan(const fs::path& web, const fs::path& ref, bool plant) {
+int plan(const fs::path& web, const fs::path& ref, bool plant, bool ui) {
   json v = variants(web), cases = json::array();
+  if (ui) {  // the interactive page as it opens: no cases
+    std::ofstream(ref / "cases.json") << json{{"size", kSize}, {"ui", true}, {"cases", cases}}.dump(1) << "\n";
+    return 0;
+  }
   std::vector<std::string> lines;
   for (int webgl : {1, 2}) {
     const std::string gl = "webgl" + std::to_string(webgl);
@@ -236,9 +240,9 @@ int page(const fs::path& web, const fs::path& out) {
               << "\n";
   }
   json test = {{"size", cases["size"]}, {"cases", cases["cases"]}};
+  const std::string set_test = cases.value("ui", false) ? "" : "\nwindow.SHADEKIT_TEST = " + script_safe(test.dump()) + ";";
   replace_once(*html, "<script src=\"variants.js\"></script>",
-               "<script>window.SHADEKIT_VARIANTS = " + script_safe(v.dump()) + ";\nwindow.SHADEKIT_TEST = " +
-                   script_safe(test.dump()) + ";</script>");
+               "<script>window.SHADEKIT_VARIANTS = " + script_safe(v.dump()) + ";" + set_test + "</script>");
   replace_once(*html, "<script src=\"viewer.js\"></script>", "<script>\n" + script_safe(*js) + "\n</script>");
   std::ofstream o(out, std::ios::binary);
   o << *html;
@@ -269,10 +273,40 @@ std::vector<unsigned char> base64(const std::string& s) {
   return out;
 }
 
+// The text of <pre id="ID"> in the dumped DOM (nullopt when the page has none).
+std::optional<std::string> pre(const std::string& dom, const std::string& id) {
+  const std::string open = "<pre id=\"" + id + "\">";
+  auto b = dom.find(open), e = dom.find("</pre>", b);
+  if (b == std::string::npos || e == std::string::npos) return std::nullopt;
+  return html_unescape(dom.substr(b + open.size(), e - b - open.size()));
+}
+
+// Any console message in the browser's log fails (the page writes none itself).
+int console_failures(const fs::path& log_path) {
+  int failed = 0;
+  if (auto log = read_text(log_path)) {
+    std::istringstream in(*log);
+    for (std::string l; std::getline(in, l);)
+      if (l.find("CONSOLE") != std::string::npos) {
+        ++failed;
+        std::cout << "FAIL console: " << l << "\n";
+      }
+  }
+  return failed;
+}
+
 int report(const fs::path& dom_path, const fs::path& log_path) {
   json cases = load_cases();
   auto dom = read_text(dom_path);
   if (!dom) throw std::runtime_error("cannot read " + dom_path.string());
+  if (cases.value("ui", false)) {  // the interactive page opened: drawn in WebGL 2, no errors
+    const std::string context = pre(*dom, "context").value_or(""), errors = pre(*dom, "errors").value_or("?");
+    const bool ok = context.rfind("WebGL 2.0", 0) == 0 && errors.empty() && !pre(*dom, "values").value_or("").empty();
+    std::cout << (ok ? "PASS" : "FAIL") << " interactive page: context '" << context << "', errors '" << errors << "'\n";
+    const int failed = console_failures(log_path) + (ok ? 0 : 1);
+    std::cout << (ok ? 1 : 0) << " passed, " << failed << " failed\n";
+    return failed ? 1 : 0;
+  }
   auto b = dom->find("<pre id=\"result\">"), e = dom->find("</pre>", b);
   if (b == std::string::npos || e == std::string::npos) {
     std::cout << "FAIL: the page wrote no result (its script did not run to the end)\n";
@@ -368,15 +402,11 @@ int report(const fs::path& dom_path, const fs::path& log_path) {
     ++passed;
     std::cout << "PASS " << name << " (" << version << "): " << m.str() << "\n";
   }
-  // The page writes nothing to the console: any console message is a failure.
-  if (auto log = read_text(log_path)) {
-    std::istringstream in(*log);
-    for (std::string l; std::getline(in, l);)
-      if (l.find("CONSOLE") != std::string::npos) {
-        ++failed;
-        std::cout << "FAIL console: " << l << "\n";
-      }
+  if (cases["plant"] == true && pre(*dom, "errors").value_or("").find(cases["expect"].get<std::string>()) == std::string::npos) {
+    ++failed;
+    std::cout << "FAIL the page's error panel does not show " << cases["expect"].get<std::string>() << "\n";
   }
+  failed += console_failures(log_path);
   std::cout << passed << " passed, " << failed << " failed\n";
   return failed || !passed ? 1 : 0;
 }
@@ -386,7 +416,8 @@ int report(const fs::path& dom_path, const fs::path& log_path) {
 int main(int argc, char** argv) {
   try {
     std::vector<std::string> a(argv + 1, argv + argc);
-    if (a.size() >= 3 && a[0] == "plan") return plan(a[1], a[2], a.size() > 3 && a[3] == "--plant");
+    if (a.size() >= 3 && a[0] == "plan")
+      return plan(a[1], a[2], a.size() > 3 && a[3] == "--plant", a.size() > 3 && a[3] == "--ui");
     if (a.size() == 3 && a[0] == "page") return page(a[1], a[2]);
     if (a.size() >= 3 && a[0] == "report") {
       fs::path log;
