@@ -17,6 +17,14 @@ if(SHADEKIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+# The libFuzzer targets of every parser (docs/fuzzing.md): with clang, a tree of its own that
+# builds tests/fuzz and the few tool sources it needs, and nothing else.
+option(SHADEKIT_FUZZ "Build only the libFuzzer targets (clang; docs/fuzzing.md)" OFF)
+if(SHADEKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # glslang 12's config needs Threads found first.
 find_package(Threads REQUIRED)
 find_package(glslang 12 CONFIG REQUIRED)

@@ -5,7 +5,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cctype>
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -34,14 +36,20 @@ std::vector<std::string_view> tokens(std::string_view line) {
 }
 
 bool is_number(std::string_view t) {
+  // strtod reads hex ("0x10", "0x1p3") and skips leading white space ("\f1"); tinyobjloader
+  // reads both as 0: not a number here.
+  if (t.empty() || std::isspace(static_cast<unsigned char>(t[0])) || t.find_first_of("xX") != std::string_view::npos)
+    return false;
   std::string s(t);
   char* end = nullptr;
   errno = 0;
   double v = std::strtod(s.c_str(), &end);
-  return end && *end == '\0' && !s.empty() && errno != ERANGE && std::isfinite(v);
+  // Meshes hold floats: a value past FLT_MAX would be an infinite coordinate.
+  return end && *end == '\0' && !s.empty() && errno != ERANGE && std::isfinite(v) && std::fabs(v) <= FLT_MAX;
 }
 
 bool is_index(std::string_view t) {
+  if (t.empty() || std::isspace(static_cast<unsigned char>(t[0]))) return false;  // as is_number
   std::string s(t);
   char* end = nullptr;
   long v = std::strtol(s.c_str(), &end, 10);
@@ -52,7 +60,7 @@ long index_of(std::string_view t) { return std::strtol(std::string(t).c_str(), n
 
 // An index (1-based, or negative = relative to the end) refers to one of the `count`
 // elements defined so far.
-bool in_bounds(long i, long count) { return i > 0 ? i <= count : -i <= count; }
+bool in_bounds(long i, long count) { return i > 0 ? i <= count : i >= -count; }  // -i overflows at LONG_MIN
 
 // One face reference: i, i/j, i//k or i/j/k (negative = relative to the end).
 bool is_face_ref(std::string_view t, int* parts, long counts[3], std::string* range_err) {

@@ -166,18 +166,35 @@ class Parser {
       else if (op == ">=") lhs = a >= b;
       else if (op == "<<") lhs = (b < 0 || b > 62) ? 0 : a << b;
       else if (op == ">>") lhs = (b < 0 || b > 62) ? 0 : a >> b;
-      else if (op == "+") lhs = a + b;
-      else if (op == "-") lhs = a - b;
-      else if (op == "*") lhs = a * b;
+      else if (op == "+" || op == "-" || op == "*") {
+        std::int64_t r = 0;
+        bool over = op == "+" ? __builtin_add_overflow(a, b, &r)
+                    : op == "-" ? __builtin_sub_overflow(a, b, &r)
+                                : __builtin_mul_overflow(a, b, &r);
+        if (over) return fail("integer overflow in #if expression");
+        lhs = r;
+      } else if (a == INT64_MIN && b == -1) return fail("integer overflow in #if expression");
       else if (op == "/") lhs = a / b;
       else lhs = a % b;
     }
     return lhs;
   }
   std::optional<std::int64_t> unary() {
+    // Each level is a dozen frames of recursion: a bound keeps a long line off the stack's end
+    // (C asks for 63 levels of parentheses).
+    if (depth_ >= 64) return fail("#if expression nested too deeply");
+    struct Level {
+      int& d;
+      explicit Level(int& x) : d(++x) {}
+      ~Level() { --d; }
+    } level(depth_);
     if (accept("!")) { auto v = unary(); return v ? std::optional<std::int64_t>(!*v) : v; }
     if (accept("~")) { auto v = unary(); return v ? std::optional<std::int64_t>(~*v) : v; }
-    if (accept("-")) { auto v = unary(); return v ? std::optional<std::int64_t>(-*v) : v; }
+    if (accept("-")) {
+      auto v = unary();
+      if (v && *v == INT64_MIN) return fail("integer overflow in #if expression");
+      return v ? std::optional<std::int64_t>(-*v) : v;
+    }
     if (accept("+")) return unary();
     if (accept("(")) {
       auto v = ternary();
@@ -194,6 +211,7 @@ class Parser {
   const std::vector<Token>& t_;
   std::string* error_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
@@ -207,6 +225,8 @@ std::optional<std::int64_t> MacroTable::evaluate(std::string_view expr, std::str
   expand = [&](const std::vector<Token>& in, std::set<std::string>& active, int depth) -> bool {
     if (depth > 64) { *error = "macro expansion too deep in #if expression"; return false; }
     for (std::size_t i = 0; i < in.size(); ++i) {
+      // Macros that each name the next twice double at every level: bound the tokens made.
+      if (expanded.size() > 4096) { *error = "macro expansion too long in #if expression (over 4096 tokens)"; return false; }
       const Token& t = in[i];
       if (t.kind == Token::Ident && t.text == "defined") {
         std::size_t j = i + 1;

@@ -75,6 +75,7 @@ std::vector<std::array<V3, 3>> hard_directions() {
 
 bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float>* out,
                  int* cases, std::string* error) {
+  constexpr long long kLimit = 16 << 20;  // cases
   std::vector<const ParamSig*> params;
   for (const auto& p : fn.params)
     if (!p.out) params.push_back(&p);
@@ -114,17 +115,19 @@ bool make_inputs(const FunctionTest& t, const FunctionSig& fn, std::vector<float
     const InputGen& g = it->second;
     if (g.kind == InputGen::Grid) radix.push_back(g.n);
     else if (g.kind == InputGen::Values) radix.push_back(static_cast<int>(g.value.size()));
-    else if (g.kind == InputGen::Angles) radix.push_back(g.theta_n * g.phi_n);
+    else if (g.kind == InputGen::Angles)
+      radix.push_back(static_cast<int>(std::min<long long>(static_cast<long long>(g.theta_n) * g.phi_n, kLimit + 1)));
     else radix.push_back(1);
   }
   std::vector<const InputGen*> gens(params.size(), nullptr);
   for (std::size_t i = 0; i < params.size(); ++i)
     if (!is_dir(params[i]->name)) gens[i] = &t.inputs.at(params[i]->name);
-  long long product = 1;
-  for (int r : radix) product *= r;
+  long long product = 1;  // saturated just above the limit: every radix is at most that
+  for (int r : radix) product = std::min<long long>(product * r, kLimit + 1);
   long long total = std::max<long long>(t.count, product);
-  if (total > (16 << 20)) {
-    *error = fmt::format("{} cases: the limit is 16777216", total);
+  if (total > kLimit) {
+    *error = fmt::format("{}{} cases: the limit is 16777216", product > kLimit ? "more than " : "",
+                         product > kLimit ? kLimit : total);
     return false;
   }
   *cases = static_cast<int>(total);

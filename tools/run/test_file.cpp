@@ -16,6 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr double kMaxCases = 16 << 20;  // counts, grid steps and angle steps (run/inputs.cpp's limit)
+
 class Loader {
  public:
   explicit Loader(TestFile* f) : f_(f) {}
@@ -74,7 +76,7 @@ class Loader {
     } else if (auto* vs = t->get("values")) { g.kind = InputGen::Values; g.value = numbers(*vs); if (g.value.empty()) fail(*vs, "values is empty"); }
     else if (auto* gr = t->get("grid")) {
       auto r = numbers(*gr);
-      if (r.size() != 3 || r[2] < 1) fail(*gr, "grid = [lo, hi, steps]");
+      if (r.size() != 3 || !(r[2] >= 1 && r[2] <= kMaxCases)) fail(*gr, "grid = [lo, hi, steps], steps 1 .. 16777216");
       g.kind = InputGen::Grid; g.lo = r[0]; g.hi = r[1]; g.n = static_cast<int>(r[2]);
     } else if (t->get("sphere")) { g.kind = InputGen::Sphere; }
     else if (auto* h = t->get("hemisphere")) { g.kind = InputGen::Hemisphere; axis(*h, &g); }
@@ -83,8 +85,8 @@ class Loader {
       if (!at) fail(*a, "angles = { theta = [lo, hi, n], phi = [lo, hi, n] } (degrees)");
       only(*at, {"theta", "phi"}, "angles");
       g.kind = InputGen::Angles;
-      if (auto* th = at->get("theta")) { auto r = numbers(*th); if (r.size() != 3) fail(*th, "theta = [lo, hi, n]"); g.theta_lo = r[0]; g.theta_hi = r[1]; g.theta_n = static_cast<int>(r[2]); }
-      if (auto* ph = at->get("phi")) { auto r = numbers(*ph); if (r.size() != 3) fail(*ph, "phi = [lo, hi, n]"); g.phi_lo = r[0]; g.phi_hi = r[1]; g.phi_n = static_cast<int>(r[2]); }
+      if (auto* th = at->get("theta")) { auto r = numbers(*th); if (r.size() != 3 || !(r[2] >= 1 && r[2] <= kMaxCases)) fail(*th, "theta = [lo, hi, n], n 1 .. 16777216"); g.theta_lo = r[0]; g.theta_hi = r[1]; g.theta_n = static_cast<int>(r[2]); }
+      if (auto* ph = at->get("phi")) { auto r = numbers(*ph); if (r.size() != 3 || !(r[2] >= 1 && r[2] <= kMaxCases)) fail(*ph, "phi = [lo, hi, n], n 1 .. 16777216"); g.phi_lo = r[0]; g.phi_hi = r[1]; g.phi_n = static_cast<int>(r[2]); }
       g.around = {0, 0, 1};
       if (auto* ar = t->get("around")) axis(*ar, &g);
     } else fail(n, "an input needs one of value, uniform, values, grid, sphere, hemisphere, angles");
@@ -114,9 +116,16 @@ class Loader {
       if (ft.oracle != "reference" && ft.oracle != "expected" && ft.oracle.rfind("glsl:", 0) != 0)
         fail(*t.get("oracle"), "oracle must be \"reference\", \"expected\" or \"glsl:FUNCTION\"");
       if (auto* tg = t.get("targets")) ft.targets = targets(*tg);
-      if (auto* c = t.get("count")) ft.count = static_cast<int>(number(*c));
-      if (ft.count < 0 || ft.count > 16 << 20) fail(*t.get("count"), "count must be 0 .. 16777216");
-      if (auto* s = t.get("seed")) ft.seed = static_cast<std::uint64_t>(number(*s));
+      if (auto* c = t.get("count")) {
+        double n = number(*c);  // checked before the conversion: 1e30 or nan would not fit an int
+        if (!(n >= 0 && n <= kMaxCases)) fail(*c, "count must be 0 .. 16777216");
+        ft.count = static_cast<int>(n);
+      }
+      if (auto* s = t.get("seed")) {
+        double n = number(*s);
+        if (!(n >= 0 && n < 18446744073709551616.0)) fail(*s, "seed must be 0 .. 2^64 - 1");
+        ft.seed = static_cast<std::uint64_t>(n);
+      }
       if (auto* tol = t.get("tolerance")) {
         auto* tt = tol->as_table();
         if (!tt) fail(*tol, "tolerance = { abs = .., rel = .., ulp = .., E = .. }");

@@ -165,7 +165,7 @@ class SceneLoader {
       p.lo = p.hi = number(n, fmt::format("'{}' (a number or a range [lo, hi])", name));
     }
     auto [lo, hi] = documented_range(name);
-    if (p.lo < lo || p.hi > hi)
+    if (!(p.lo >= lo && p.hi <= hi))  // NaN too
       fail(n, fmt::format("'{}' = {} is outside its documented range [{}, {}]", name,
                           p.fixed() ? fmt::format("{}", p.lo) : fmt::format("[{}, {}]", p.lo, p.hi), lo, hi));
     return p;

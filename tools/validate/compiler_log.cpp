@@ -1,5 +1,8 @@
 #include "validate/compiler_log.h"
 
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -20,6 +23,13 @@ Diagnostic located(const LineMap* map, int out_line, int col, Severity sev, std:
   return d;
 }
 
+// A line or column number of a log (digits); 0, unknown, when it does not fit an int.
+int log_number(const std::string& digits) {
+  errno = 0;
+  long v = std::strtol(digits.c_str(), nullptr, 10);
+  return errno == ERANGE || v > INT_MAX ? 0 : static_cast<int>(v);
+}
+
 std::string trim(std::string s) {
   auto b = s.find_first_not_of(" \t");
   auto e = s.find_last_not_of(" \t\r");
@@ -35,8 +45,17 @@ std::vector<Diagnostic> parse_lines(const std::string& log, const LineMap* map,
   std::vector<Diagnostic> out;
   std::istringstream in(log);
   std::string line;
-  while (std::getline(in, line))
+  while (std::getline(in, line)) {
+    // std::regex recurses once per character: a long line (an #error with a 64 KiB message)
+    // would overflow the stack. Messages are cut at 4 KiB, on a UTF-8 character boundary.
+    if (line.size() > 4096) {
+      std::size_t cut = 4096;
+      while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
+      line.resize(cut);
+      line += " [...]";
+    }
     if (std::optional<Diagnostic> d = parse(line, map, fallback)) out.push_back(std::move(*d));
+  }
   return out;
 }
 
@@ -49,8 +68,8 @@ std::optional<Diagnostic> glslang_line(const std::string& line, const LineMap* m
     Severity sev = m[1] == "WARNING" ? Severity::Warning
                    : m[1] == "NOTE"  ? Severity::Note
                                      : Severity::Error;
-    int col = m[4].matched ? std::stoi(m[4]) : 0;
-    return located(map, std::stoi(m[3]), col, sev, trim(m[5]), "glslang", fallback);
+    int col = m[4].matched ? log_number(m[4]) : 0;
+    return located(map, log_number(m[3]), col, sev, trim(m[5]), "glslang", fallback);
   }
   if (!std::regex_match(line, m, plain_re)) return std::nullopt;
   std::string msg = trim(m[2]);
@@ -69,7 +88,7 @@ std::optional<Diagnostic> mesa_line(const std::string& line, const LineMap* map,
   std::smatch m;
   if (std::regex_match(line, m, located_re)) {
     Severity sev = m[4].str().find("warning") != std::string::npos ? Severity::Warning : Severity::Error;
-    return located(map, std::stoi(m[2]), std::stoi(m[3]), sev, trim(m[5]), "mesa", fallback);
+    return located(map, log_number(m[2]), log_number(m[3]), sev, trim(m[5]), "mesa", fallback);
   }
   if (std::regex_match(line, m, plain_re))
     return Diagnostic{fallback, 0, 0, m[1] == "warning" ? Severity::Warning : Severity::Error,
