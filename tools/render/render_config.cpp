@@ -199,12 +199,20 @@ glm::vec4 parse_position_arg(const std::string& option, const std::string& text)
 }
 
 std::pair<int, int> parse_size_arg(const std::string& option, const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
-      w > 8192 || h > 8192)
+  // strtol, not sscanf's %d: its overflow is undefined, and glibc read 4294967297x8 as 1x8.
+  const char* s = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  long w = std::strtol(s, &end, 10), h = 0;
+  bool ok = end != s && *end == 'x' && errno != ERANGE;
+  if (ok) {
+    s = end + 1;
+    h = std::strtol(s, &end, 10);
+    ok = end != s && end == text.c_str() + text.size() && errno != ERANGE;  // a NUL ends nothing
+  }
+  if (!ok || w < 1 || h < 1 || w > 8192 || h > 8192)
     cli_fail(option, fmt::format("'{}': expected WxH, each 1..8192", text));
-  return {w, h};
+  return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 UniformArg parse_uniform_arg(const std::string& text) {

@@ -45,8 +45,9 @@ std::vector<P> v_lines(const std::string& text) {
 bool near(float a, float b) { return a == b || std::fabs(a - b) <= 1e-6f * std::max(1.0f, std::fabs(a)); }
 
 bool said(const std::vector<P>& vs, const P& p) {
-  auto lo = std::lower_bound(vs.begin(), vs.end(), P{p[0] - 1e-6f * std::max(1.0f, std::fabs(p[0])), -INFINITY, -INFINITY});
-  for (auto it = lo; it != vs.end() && (*it)[0] <= p[0] + 1e-6f * std::max(1.0f, std::fabs(p[0])); ++it)
+  const float tol = 1e-6f * std::max(1.0f, std::fabs(p[0]));
+  auto lo = std::lower_bound(vs.begin(), vs.end(), P{p[0] - tol, -INFINITY, -INFINITY});
+  for (auto it = lo; it != vs.end() && (*it)[0] <= p[0] + tol; ++it)
     if (near((*it)[0], p[0]) && near((*it)[1], p[1]) && near((*it)[2], p[2])) return true;
   return false;
 }

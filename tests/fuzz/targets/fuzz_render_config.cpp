@@ -1,8 +1,9 @@
 // `shadekit render --config` files (render/render_config.h), read from a file in the private
 // temporary folder, merged and applied to the shading state as the command does; and the
 // command-line forms of the same values (--uniform, --light-position, --size, colours), fed
-// the input's first line.
+// the input's first line; --size is compared with a reading of its own.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -11,6 +12,28 @@
 #include "render/render_config.h"
 
 namespace {
+
+// What "WxH" says, read digit by digit: 0 for anything else or a side past 8192 (as
+// parse_size_arg documents it: blanks before each number and a sign allowed, nothing after).
+std::pair<long, long> size_said(const std::string& s) {
+  std::size_t i = 0;
+  auto side = [&]() -> long {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    bool neg = i < s.size() && s[i] == '-';
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    std::size_t b = i;
+    long v = 0;
+    for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i)
+      v = std::min(v * 10 + (s[i] - '0'), 100000L);
+    return i == b ? 0 : neg ? -v : v;
+  };
+  long w = side();
+  if (i >= s.size() || s[i] != 'x') return {0, 0};
+  ++i;
+  long h = side();
+  if (i != s.size() || w < 1 || w > 8192 || h < 1 || h > 8192) return {0, 0};
+  return {w, h};
+}
 
 template <class F>
 void cli(F&& f) {
@@ -56,9 +79,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   });
   cli([&] { sk::parse_color_arg("--light-diffuse", first); });
   cli([&] { sk::parse_position_arg("--light-position", first); });
+  auto said = size_said(first);
+  bool taken = false;
   cli([&] {
     auto [w, h] = sk::parse_size_arg("--size", first);
-    SKFUZZ_CHECK(w >= 1 && w <= 8192 && h >= 1 && h <= 8192, "--size " + first);
+    SKFUZZ_CHECK(w == said.first && h == said.second,
+                 "--size " + first + " read as " + std::to_string(w) + "x" + std::to_string(h));
+    taken = true;
   });
+  SKFUZZ_CHECK(taken == (said.first != 0), "--size " + first + " refused");
   return 0;
 }
