@@ -8,7 +8,7 @@
 # Environment: TARGETS="a b" runs only those; PARALLEL=N runs at most N at a time (default:
 # all); KEEP_GOING=1 goes on after a finding (libFuzzer's -fork=1 -ignore_crashes=1 and the
 # like, instead of -jobs=1, which stops a target at its first); EXTRA="-flag=..." is added to
-# every libFuzzer command line.
+# every libFuzzer command line; CORPUS_FROM=DIR starts each target from DIR/TARGET/corpus too.
 # Exit status: 0 when no target found anything, 1 otherwise.
 set -uo pipefail
 SECONDS_EACH=${1:?usage: campaign.sh SECONDS OUTDIR}
@@ -40,6 +40,9 @@ run_target() {
   rm -rf "$w"
   mkdir -p "$w/corpus" "$w/artifacts" "$w/tmp"
   cp "$HERE/corpus/$t"/* "$w/corpus/" 2>/dev/null
+  # CORPUS_FROM=DIR: go on from an earlier run's corpus (DIR/TARGET/corpus), e.g. a campaign
+  # split over two calls of a machine that limits one command's time.
+  [ -n "${CORPUS_FROM:-}" ] && cp "$CORPUS_FROM/$t/corpus"/* "$w/corpus/" 2>/dev/null
   local start end
   start=$(date +%s)
   # The harnesses' files go to memory where the machine has it (fewer system-call costs).
