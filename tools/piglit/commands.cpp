@@ -155,16 +155,14 @@ bool parse_command(const std::string& text, int line_no, Command* c, std::string
     c->f.assign(vals, vals + n);
     return true;
   };
-  if (lit(line, "clear color ", &rest)) {
-    c->kind = CmdKind::ClearColor;
-    floats(rest, 4, &c->f);
+  // A command of `kind` whose numbers follow: n floats read from `rest`.
+  auto with_floats = [&](CmdKind kind, std::size_t n) {
+    c->kind = kind;
+    floats(rest, n, &c->f);
     return true;
-  }
-  if (lit(line, "clear depth ", &rest)) {
-    c->kind = CmdKind::ClearDepth;
-    floats(rest, 1, &c->f);
-    return true;
-  }
+  };
+  if (lit(line, "clear color ", &rest)) return with_floats(CmdKind::ClearColor, 4);
+  if (lit(line, "clear depth ", &rest)) return with_floats(CmdKind::ClearDepth, 1);
   if (lit(line, "clear")) {
     c->kind = CmdKind::Clear;
     return true;
@@ -175,23 +173,15 @@ bool parse_command(const std::string& text, int line_no, Command* c, std::string
     c->d.assign(d, d + 4);
     return true;
   }
-  if (lit(line, "color ", &rest)) {
-    c->kind = CmdKind::Color;
-    floats(rest, 4, &c->f);
-    return true;
-  }
+  if (lit(line, "color ", &rest)) return with_floats(CmdKind::Color, 4);
   if (lit(line, "draw rect tex ", &rest)) {
-    c->kind = CmdKind::DrawRect;
     c->texcoords = true;
-    floats(rest, 8, &c->f);
-    return true;
+    return with_floats(CmdKind::DrawRect, 8);
   }
   if (lit(line, "draw rect ortho patch ") || lit(line, "draw rect patch ")) return unsup();
   if (lit(line, "draw rect ortho ", &rest) || lit(line, "draw rect ", &rest)) {
-    c->kind = CmdKind::DrawRect;
     c->ortho = lit(line, "draw rect ortho ");
-    floats(rest, 4, &c->f);
-    return true;
+    return with_floats(CmdKind::DrawRect, 4);
   }
   if (lit(line, "draw instanced rect") || std::sscanf(line, "draw arrays instanced %31s %d %d %d", s, &x, &y, &w) == 4)
     return unsup();
@@ -216,11 +206,7 @@ bool parse_command(const std::string& text, int line_no, Command* c, std::string
     }
     return true;
   }
-  if (lit(line, "frustum", &rest)) {
-    c->kind = CmdKind::Frustum;
-    floats(rest, 6, &c->f);
-    return true;
-  }
+  if (lit(line, "frustum", &rest)) return with_floats(CmdKind::Frustum, 6);
   if (lit(line, "hint", &rest)) {
     static const std::map<std::string, GLenum> targets = {
         {"GL_LINE_SMOOTH_HINT", 0x0C52}, {"GL_POLYGON_SMOOTH_HINT", 0x0C53},

@@ -55,7 +55,6 @@ class Executor {
     g_.DeleteVertexArrays(2, vaos);
     g_.DeleteBuffers(2, bufs);
     g_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    reset_fixed_state(ctx_);
   }
 
   void run() {

@@ -15,9 +15,9 @@ struct Step {
   static Step skipped(std::string m) { return {false, true, std::move(m)}; }
 };
 
-// Puts back what a file's commands may have changed on a context reused across files
-// (shader_runner starts each file in a fresh process): capabilities, clip planes, shade
-// model, current color, hints and the projection.
+// Called before each file: puts back what an earlier file may have changed on a context
+// reused across files (shader_runner starts each file in a fresh process): capabilities,
+// clip planes, shade model, current color, hints and the projection.
 void reset_fixed_state(gl::Context& ctx);
 
 // Ortho, Frustum, Enable, Disable, ClipPlane, ShadeModel, Hint, Color.
