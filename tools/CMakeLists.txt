@@ -6,7 +6,7 @@ add_library(shadekit_core STATIC)
 target_include_directories(shadekit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadekit_core PUBLIC fmt::fmt Threads::Threads)
 
-foreach(stage common manifest resolve generate validate strip reflect header build run piglit bench render lint scene api watch web)
+foreach(stage common manifest resolve generate validate strip reflect header build browser run piglit bench render lint scene api watch web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

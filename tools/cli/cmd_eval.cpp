@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "browser/chromium.h"
 #include "cli/commands.h"
 #include "common/source_file.h"
 #include "run/csv_io.h"
@@ -28,10 +29,18 @@ std::vector<fs::path> module_include_dirs(const std::vector<std::string>& includ
   return out;
 }
 
-gl::Backend parse_backend(const std::string& b) {
+gl::Backend parse_backend(const std::string& b, bool browser_ok) {
   if (b == "osmesa") return gl::Backend::OSMesa;
   if (b == "egl") return gl::Backend::EGL;
-  throw InputError{{"", 0, 0, Severity::Error, fmt::format("--backend {}: expected osmesa or egl", b), "cli"}};
+  if (b == "browser") {  // a missing browser is one message up front, not a skip per test
+    if (!browser_ok)
+      throw InputError{{"", 0, 0, Severity::Error, "--backend browser: only shadekit test and shadekit eval run in the browser", "cli"}};
+    std::string why;
+    if (browser::find_chromium(&why).empty())
+      throw InputError{{"", 0, 0, Severity::Error, "--backend browser: " + why, "cli"}};
+    return gl::Backend::Browser;
+  }
+  throw InputError{{"", 0, 0, Severity::Error, fmt::format("--backend {}: expected osmesa, egl or browser", b), "cli"}};
 }
 
 void add_eval(CLI::App& app, Common& common, int* exit_code) {
@@ -48,7 +57,7 @@ void add_eval(CLI::App& app, Common& common, int* exit_code) {
   cmd->add_option("--inputs", a->inputs, "Input CSV (header: parameter names, vector.x ...)")->required();
   cmd->add_option("--out", a->out, "Output CSV (default: stdout)");
   cmd->add_option("--target", a->target, "Target")->capture_default_str();
-  cmd->add_option("--backend", a->backend, "osmesa or egl")->capture_default_str();
+  cmd->add_option("--backend", a->backend, "osmesa, egl or browser (WebGL in headless Chromium; 100es and 300es)")->capture_default_str();
   cmd->add_option("--device", a->device, "EGL device index (-1: Mesa surfaceless)")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "Seconds before the GPU job is killed")->capture_default_str();
   cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
@@ -65,7 +74,7 @@ void add_eval(CLI::App& app, Common& common, int* exit_code) {
     s.target = parse_targets({a->target}).front();
     s.include_dirs = module_include_dirs(a->includes);
     s.defines = parse_defines(a->defines);
-    gl::Backend backend = parse_backend(a->backend);
+    gl::Backend backend = parse_backend(a->backend, true);
     auto sigs = read_signatures(a->module, s.include_dirs, &diags);
     if (has_errors(diags)) return fail(1);
     const FunctionSig* fn = nullptr;

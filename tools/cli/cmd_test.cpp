@@ -45,27 +45,30 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
     int device = -1;
     double timeout = 60;
     int max_cases = 0;
-    std::vector<std::string> includes;
+    std::vector<std::string> includes, targets;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("test", "Run function tests (.toml) and piglit .shader_test files");
   cmd->add_option("PATH", a->paths, "Files or folders")->capture_default_str();
   cmd->add_option("--format", a->format, "text, json or junit")->check(CLI::IsMember({"text", "json", "junit"}))->capture_default_str();
-  cmd->add_option("--backend", a->backend, "osmesa or egl")->capture_default_str();
+  cmd->add_option("--backend", a->backend, "osmesa, egl or browser (WebGL in headless Chromium; 100es and 300es)")->capture_default_str();
   cmd->add_option("--device", a->device, "EGL device index (-1: Mesa surfaceless)")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "Seconds before a GPU job is killed")->capture_default_str();
   cmd->add_option("--failures-dir", a->failures, "Where failing cases are written (CSV for shadekit eval)")->capture_default_str();
   cmd->add_option("--max-cases", a->max_cases, "Cap each random sweep at N cases (0: as the file says)")
       ->check(CLI::Range(0, 1 << 30))->capture_default_str();
+  cmd->add_option("--target", a->targets, "Run every function test on this target instead of its file's (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_option("-I", a->includes, "Include folder (repeatable)")->allow_extra_args(false);
   cmd->callback([a, exit_code] {
     RunOptions o;
-    o.backend = parse_backend(a->backend);
+    o.backend = parse_backend(a->backend, true);
     o.device = a->device;
     o.timeout_seconds = a->timeout;
     o.include_dirs = module_include_dirs(a->includes);
     o.failures_dir = a->failures;
     o.max_cases = a->max_cases;
+    if (!a->targets.empty()) o.targets = parse_targets(a->targets);
     std::vector<TestOutcome> all;
     std::vector<fs::path> shader_tests;
     auto show = [&](const std::vector<TestOutcome>& rs) {

@@ -32,7 +32,8 @@ void add_errmap(CLI::App& app, Common& common, int* exit_code);
 
 // -I folders plus the bundled manifest's include_dirs when ./manifest.toml exists.
 std::vector<std::filesystem::path> module_include_dirs(const std::vector<std::string>& includes);
-gl::Backend parse_backend(const std::string& b);
+// "osmesa", "egl", or (where browser_ok: test, eval) "browser" once Chromium is found.
+gl::Backend parse_backend(const std::string& b, bool browser_ok = false);
 
 // --target and -D values; throw InputError (exit 2) on a bad one.
 std::vector<Target> parse_targets(const std::vector<std::string>& names);

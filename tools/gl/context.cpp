@@ -103,6 +103,11 @@ const char* profile_name(Profile p) {
 }
 
 std::string describe(const ContextRequest& r) {
+  if (r.backend == Backend::Browser)
+    return r.profile == Profile::ES ? (r.major == 1 || r.major == 2 ? fmt::format("Chromium WebGL {}", r.major)
+                                                                   : std::string("Chromium (no WebGL for GLSL ES 3.10 and later)"))
+                                    : fmt::format("Chromium (no WebGL for OpenGL {}.{} {})", r.major, r.minor,
+                                                  profile_name(r.profile));
   std::string where = r.backend == Backend::OSMesa ? "OSMesa"
                       : r.device < 0               ? "EGL surfaceless"
                                                    : fmt::format("EGL device {}", r.device);
@@ -122,6 +127,11 @@ std::unique_ptr<Context> create_context(const ContextRequest& request, std::stri
   std::string local;
   std::string* err = error ? error : &local;
   err->clear();
+  if (request.backend == Backend::Browser) {
+    *err = "the browser backend draws in Chromium's WebGL, not in a GL context of this process "
+           "(only shadekit test and shadekit eval run on it)";
+    return nullptr;
+  }
   if (request.major < 1 || request.minor < 0) {
     *err = fmt::format("{}: invalid version", describe(request));
     return nullptr;

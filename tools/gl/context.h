@@ -12,7 +12,9 @@
 
 namespace sk::gl {
 
-enum class Backend { OSMesa, EGL };
+// Browser: WebGL in headless Chromium (tools/browser); it has no context in this process, so
+// create_context refuses it and only run_gpu_jobs (tools/run/gpu_batch.h) draws with it.
+enum class Backend { OSMesa, EGL, Browser };
 enum class Profile { Compatibility, Core, ES };
 
 struct ContextRequest {
@@ -21,6 +23,7 @@ struct ContextRequest {
   int major = 4, minor = 5;
   // EGL only: -1 = Mesa surfaceless platform (EGL_PLATFORM_SURFACELESS_MESA);
   // N >= 0 = EGL device N (eglQueryDevicesEXT + EGL_PLATFORM_DEVICE_EXT, e.g. an NVIDIA GPU).
+  // Browser: major is the WebGL version (1 or 2), profile ES.
   int device = -1;
 };
 

@@ -119,6 +119,13 @@ gl::ContextRequest context_for(const Target& t, gl::Backend backend, int device)
   rq.device = device;
   // The lowest version that has the target's GLSL and what the runner needs besides:
   // RGBA32F textures and render targets (GL 3.0, ES 3.0). A driver may give more, never less.
+  if (backend == gl::Backend::Browser) {  // WebGL 1 runs 1.00 ES, WebGL 2 runs 3.00 ES
+    rq.profile = t.es ? gl::Profile::ES : t.legacy_builtins() ? gl::Profile::Compatibility : gl::Profile::Core;
+    rq.major = t.es ? (t.version >= 300 ? 2 : 1) : t.version / 100;
+    rq.minor = t.es ? 0 : t.version % 100 / 10;
+    if (t.es && t.version > 300) rq.major = 0;  // 3.10 ES and later: no WebGL has them
+    return rq;
+  }
   if (t.es) {
     rq.backend = gl::Backend::EGL;
     rq.profile = gl::Profile::ES;

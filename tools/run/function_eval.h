@@ -41,7 +41,8 @@ bool collect_eval_results(const EvalSpec& spec, const std::vector<GpuJob>& jobs,
 // version and RGBA32F textures and render targets (120 -> 3.0 compatibility, 150 -> 3.2 core,
 // 330 -> 3.3, 450 -> 4.5 core; 100es and 300es -> ES 3.0), compatibility profile for legacy
 // built-ins, core otherwise, ES on EGL only. Drivers give their highest version of that
-// profile (Mesa llvmpipe: 4.5; softpipe: 3.3).
+// profile (Mesa llvmpipe: 4.5; softpipe: 3.3). On the browser backend: WebGL 1 for 100es,
+// WebGL 2 for 300es, and a request it refuses for every other target.
 gl::ContextRequest context_for(const Target& t, gl::Backend backend, int device);
 
 }  // namespace sk

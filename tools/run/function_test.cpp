@@ -89,7 +89,7 @@ std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& pat
   std::vector<std::unique_ptr<Plan>> owned;
   for (const auto& t : f.tests) {
     const FunctionSig* fn = find(t.function);
-    for (const auto& target : t.targets.empty() ? f.targets : t.targets) {
+    for (const auto& target : !o.targets.empty() ? o.targets : t.targets.empty() ? f.targets : t.targets) {
       auto p = std::make_unique<Plan>();
       p->test = &t;
       p->target = target;

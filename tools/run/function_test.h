@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/target.h"
 #include "gl/context.h"
 #include "run/test_file.h"
 
@@ -58,6 +59,8 @@ struct RunOptions {
   // Caps each random sweep's count (0: as the file says); grids and hard-case sets keep
   // theirs. For quick runs, and the sanitized tree, whose host code is the same at any count.
   int max_cases = 0;
+  // Runs every test on these targets instead of the ones its file names (empty: the file's).
+  std::vector<Target> targets;
 };
 
 std::vector<TestOutcome> run_function_test_file(const std::filesystem::path& file, const RunOptions& o);

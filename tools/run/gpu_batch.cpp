@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "browser/browser_jobs.h"
 #include "common/huge_pages.h"
 #include "common/watched_child.h"
 #include "gl/framebuffer.h"
@@ -173,6 +174,7 @@ void take(GpuJob& job, const JobSlot& slot) {
 }  // namespace
 
 GpuRunResult run_gpu_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
+  if (o.context.backend == gl::Backend::Browser) return browser::run_browser_jobs(jobs, o);
   GpuRunResult r;
   Shared s;
   if (!make_shared(jobs, &s)) {

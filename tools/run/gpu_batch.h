@@ -33,7 +33,8 @@ struct GpuRunResult {
   std::string renderer;
 };
 
-// Runs jobs in order. Jobs after a timed-out one run in a fresh child.
+// Runs jobs in order. Jobs after a timed-out one run in a fresh child. With a Browser context
+// the jobs run in headless Chromium instead (browser/browser_jobs.h).
 GpuRunResult run_gpu_jobs(std::vector<GpuJob>& jobs, const GpuOptions& opts);
 
 }  // namespace sk
