@@ -14,8 +14,6 @@ extern const char* const kRunnerJs;  // runner.js, embedded by CMake
 
 namespace {
 
-constexpr double kStartSeconds = 60;  // a cold start on a loaded 2-core machine takes ~1 s
-
 std::string base64(const float* f, std::size_t n) {
   static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   const auto* b = reinterpret_cast<const unsigned char*>(f);
@@ -98,7 +96,8 @@ bool evaluate(Session& s, const std::string& expr, double seconds, nlohmann::jso
 }
 
 // Starts the browser and loads the runner into a blank page, unless that is done already.
-bool open(Session& s, std::string* error) {
+// A cold start takes ~0.4 s (2 cores); `seconds` bounds each step of it.
+bool open(Session& s, double seconds, std::string* error) {
   if (s.process) return true;
   std::string why;
   const std::string bin = find_chromium(&why);
@@ -110,13 +109,13 @@ bool open(Session& s, std::string* error) {
   if (!s.process) return false;
   s.cdp = std::make_unique<CdpClient>(s.process.get());
   nlohmann::json r, v;
-  bool ok = s.cdp->call("Target.createTarget", {{"url", "about:blank"}}, "", kStartSeconds, &r, error) &&
+  bool ok = s.cdp->call("Target.createTarget", {{"url", "about:blank"}}, "", seconds, &r, error) &&
             s.cdp->call("Target.attachToTarget", {{"targetId", r.value("targetId", "")}, {"flatten", true}}, "",
-                        kStartSeconds, &r, error);
+                        seconds, &r, error);
   if (ok) s.page = r.value("sessionId", "");
-  ok = ok && s.cdp->call("Runtime.enable", nlohmann::json::object(), s.page, kStartSeconds, &r, error) &&
-       s.cdp->call("Log.enable", nlohmann::json::object(), s.page, kStartSeconds, &r, error) &&
-       evaluate(s, kRunnerJs, kStartSeconds, &v, error, nullptr);
+  ok = ok && s.cdp->call("Runtime.enable", nlohmann::json::object(), s.page, seconds, &r, error) &&
+       s.cdp->call("Log.enable", nlohmann::json::object(), s.page, seconds, &r, error) &&
+       evaluate(s, kRunnerJs, seconds, &v, error, nullptr);
   if (!ok) {
     std::string tail = s.process->log_tail();
     *error = fmt::format("{} did not start as a DevTools client: {}{}", bin, *error,
@@ -151,7 +150,8 @@ GpuRunResult run_browser_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
   std::string error;
   nlohmann::json info;
   bool timed_out = false;
-  if (!open(s, &error) || !evaluate(s, fmt::format("sk_info({})", webgl), kStartSeconds, &info, &error, &timed_out)) {
+  if (!open(s, o.timeout_seconds, &error) ||
+      !evaluate(s, fmt::format("sk_info({})", webgl), o.timeout_seconds, &info, &error, &timed_out)) {
     r.context_error = error;
     s.end();
     return r;
@@ -166,10 +166,13 @@ GpuRunResult run_browser_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
   r.context_ok = true;
   r.renderer = fmt::format("{} ({}, {})", info.value("renderer", ""), info.value("version", ""), chrome);
   for (auto& j : jobs) {
-    if (!s.process && !open(s, &j.error)) continue;  // after a killed job: a fresh browser
+    std::string err;
+    if (!s.process && !open(s, o.timeout_seconds, &err)) {  // after a killed job: a fresh browser
+      j.error = fmt::format("{}: {}", j.name, err);
+      continue;
+    }
     s.cdp->take_problems();
     nlohmann::json v;
-    std::string err;
     if (!evaluate(s, job_expression(j, webgl), o.timeout_seconds, &v, &err, &timed_out)) {
       j.timed_out = timed_out;
       j.error = timed_out ? fmt::format("{}: no result after {:.0f} s (a shader that never terminates?); the "

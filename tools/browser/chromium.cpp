@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace sk::browser {
@@ -77,7 +78,7 @@ std::unique_ptr<ChromiumProcess> ChromiumProcess::start(const std::string& binar
     return nullptr;
   }
   p->dir_ = buf.data();
-  for (const char* sub : {"/profile", "/home", "/config", "/cache"}) fs::create_directories(p->dir_ + sub);
+  for (const char* sub : {"/profile", "/home", "/config", "/cache", "/tmp"}) fs::create_directories(p->dir_ + sub);
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
     *error = std::string("socketpair: ") + std::strerror(errno);
@@ -93,10 +94,16 @@ std::unique_ptr<ChromiumProcess> ChromiumProcess::start(const std::string& binar
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The caller's environment, with home, config and cache in the temporary folder.
+  // Its own temporary files (org.chromium.Chromium.*) go there too.
   std::vector<std::string> env_s = {"HOME=" + p->dir_ + "/home", "XDG_CONFIG_HOME=" + p->dir_ + "/config",
-                                    "XDG_CACHE_HOME=" + p->dir_ + "/cache"};
-  for (const char* keep : {"PATH", "TMPDIR", "LANG", "LD_LIBRARY_PATH"})
-    if (const char* v = std::getenv(keep)) env_s.push_back(std::string(keep) + "=" + v);
+                                    "XDG_CACHE_HOME=" + p->dir_ + "/cache", "TMPDIR=" + p->dir_ + "/tmp"};
+  for (char** e = environ; e && *e; ++e) {
+    std::string_view kv(*e);
+    if (!kv.starts_with("HOME=") && !kv.starts_with("XDG_CONFIG_HOME=") && !kv.starts_with("XDG_CACHE_HOME=") &&
+        !kv.starts_with("TMPDIR="))
+      env_s.emplace_back(kv);
+  }
   std::vector<char*> envp;
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
