@@ -147,7 +147,23 @@ int plan(const fs::path& web, const fs::path& ref, bool plant, bool ui) {
           c["nv"] = 400;
           c["F0"] = s == 5 ? 0.3 : -1;
           c["light"] = {0.3, 0.6, 1.0};
+          // The polar plot in and out of the plane of incidence: Ashikhmin-Shirley's lobe
+          // (nu 40, nv 400) must differ between azimuth 0 and 90; Ward's (isotropic in the
+          // uber-program: one roughness) must not depend on the azimuth.
+          if (s == 3) c["lobes"] = {0, 90};
+          if (s == 4) {
+            c["lobes"] = {0, 45, 90};
+            c["isotropic"] = true;
+          }
           list.push_back(c);
+          if (s == 3) {  // the isotropic control: nu = nv, the same plot at any azimuth
+            json iso = c;
+            iso["name"] = name + "-d0-s" + std::to_string(s) + "-isotropic-" + gl;
+            iso["nu"] = iso["nv"] = 100;
+            iso["lobes"] = {0, 45, 90};
+            iso["isotropic"] = true;
+            list.push_back(iso);
+          }
         }
         // The torus (seen from 55 degrees above: grazing angles, the inner silhouette).
         const int torus_models[][2] = {{0, 0}, {0, 2}, {1, 0}, {0, 5}, {1, 5}};
@@ -295,6 +311,30 @@ int console_failures(const fs::path& log_path) {
   return failed;
 }
 
+// The polar plot's samples at the case's azimuths: an isotropic lobe the same at each (within
+// two of the plot's 8/255 steps: the frame rotates, the rounding with it), an anisotropic one
+// different between the first two by more than a fifth of its peak.
+bool check_lobes(const json& c, const json& r, std::string* note) {
+  const auto& want = c["lobes"];
+  if (!r.contains("lobes") || r["lobes"].size() != want.size()) {
+    *note = "the page gave no polar plot samples for azimuths " + want.dump();
+    return false;
+  }
+  std::vector<std::vector<double>> l;
+  for (const auto& x : r["lobes"]) l.push_back(x.get<std::vector<double>>());
+  double peak = 0, diff = 0;
+  for (const auto& v : l)
+    for (double x : v) peak = std::max(peak, x);
+  for (std::size_t k = 1; k < l.size(); ++k)
+    for (std::size_t i = 0; i < l[0].size() && i < l[k].size(); ++i) diff = std::max(diff, std::abs(l[k][i] - l[0][i]));
+  std::ostringstream m;
+  m << "; polar plot at azimuths " << want.dump() << ": peak " << peak << ", largest difference " << diff;
+  *note = m.str();
+  if (peak <= 0) return *note += " (an empty plot)", false;
+  if (c.value("isotropic", false)) return diff <= 2 * 8.0 / 255 + 1e-9 || (*note += " (isotropic: must not depend on the azimuth)", false);
+  return diff > 0.2 * peak || (*note += " (anisotropic: must depend on the azimuth)", false);
+}
+
 int report(const fs::path& dom_path, const fs::path& log_path) {
   json cases = load_cases();
   auto dom = read_text(dom_path);
@@ -357,6 +397,8 @@ int report(const fs::path& dom_path, const fs::path& log_path) {
       continue;
     }
     if (!errors.empty()) { fail("compile, link or GL error"); continue; }
+    std::string lobe_note;
+    if (c.contains("lobes") && !check_lobes(c, *r, &lobe_note)) { fail(lobe_note); continue; }
     int w = 0, h = 0, ch = 0;
     std::unique_ptr<unsigned char, decltype(&stbi_image_free)> ref(
         stbi_load(c["ref"].get<std::string>().c_str(), &w, &h, &ch, 3), stbi_image_free);
@@ -400,7 +442,7 @@ int report(const fs::path& dom_path, const fs::path& log_path) {
       continue;
     }
     ++passed;
-    std::cout << "PASS " << name << " (" << version << "): " << m.str() << "\n";
+    std::cout << "PASS " << name << " (" << version << "): " << m.str() << lobe_note << "\n";
   }
   if (cases["plant"] == true && pre(*dom, "errors").value_or("").find(cases["expect"].get<std::string>()) == std::string::npos) {
     ++failed;

@@ -174,9 +174,11 @@
     i1('sk_diffuse_model', s.diffuse); i1('sk_specular_model', s.specular);
   }
 
-  // The polar plot: the program's reflected radiance in the plane of incidence, for the light
-  // at the angle theta_i of the current light direction from the view axis, over view angles
-  // -89..89 degrees, with N = (0, 0, 1). Each sample is one pixel drawn by the program itself:
+  // The polar plot: the program's reflected radiance in a plane through N = (0, 0, 1) at the
+  // azimuth phi (s.azimuth, radians) from the x axis (the plane of incidence), for the light at
+  // the angle theta_i of the current light direction from the view axis, over view angles
+  // -89..89 degrees. Out of the x-z plane (phi > 0) the anisotropic models show their other
+  // exponent: the programs' tangent frame at this N is t1 = +y, t2 = -x (common.glsl). Each sample is one pixel drawn by the program itself:
   // the modelview maps every vertex to the eye-space point 3 V (so the shader's V is V), the
   // projection is the identity over a one-pixel viewport. No ambient terms; the material's
   // colours divided by LOBE_SCALE so that highlights up to LOBE_SCALE are not clipped at 1.
@@ -184,7 +186,8 @@
   function lobe(gl, s) {
     const prog = s.prog;
     const L = s.light, ti = Math.min(Math.acos(Math.max(-1, Math.min(1, L[2] / Math.hypot(L[0], L[1], L[2])))), 89 * Math.PI / 180);
-    const ls = Object.assign({}, s, { light: [Math.sin(ti), 0, Math.cos(ti)] });
+    const phi = s.azimuth || 0, cp = Math.cos(phi), sp = Math.sin(phi);
+    const ls = Object.assign({}, s, { light: [Math.sin(ti) * cp, Math.sin(ti) * sp, Math.cos(ti)] });
     if (!gl.lobeQuad) {
       gl.lobeQuad = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, gl.lobeQuad);
@@ -200,7 +203,7 @@
     for (let k = 0; k < LOBE_SAMPLES; ++k) {
       const to = (-89 + 178 * k / (LOBE_SAMPLES - 1)) * Math.PI / 180;
       const mv = new Float32Array(16);
-      mv[12] = -3 * Math.sin(to); mv[14] = -3 * Math.cos(to); mv[15] = 1;
+      mv[12] = -3 * Math.sin(to) * cp; mv[13] = -3 * Math.sin(to) * sp; mv[14] = -3 * Math.cos(to); mv[15] = 1;
       setUniforms(gl, prog, ls, mv, identity(), nm, 1 / LOBE_SCALE, false, identity());
       gl.viewport(k, 0, 1, 1);
       gl.drawArrays(gl.TRIANGLES, 0, 6);
@@ -210,7 +213,7 @@
     for (let k = 0; k < LOBE_SAMPLES; ++k)
       values.push(LOBE_SCALE * (px[4 * k] + px[4 * k + 1] + px[4 * k + 2]) / (3 * 255));
     gl.enable(gl.DEPTH_TEST);
-    return { thetaI: ti, values: values };
+    return { thetaI: ti, phi: phi, values: values };
   }
   function plotLobe(canvas, l) {
     const c = canvas.getContext('2d'), w = canvas.width, h = canvas.height, ox = w / 2, oy = h - 20, R = Math.min(w / 2, h) - 30;
@@ -226,7 +229,8 @@
     });
     c.stroke(); c.lineWidth = 1;
     c.fillStyle = '#ddd'; c.font = '12px sans-serif';
-    c.fillText('light at ' + (l.thetaI * 180 / Math.PI).toFixed(0) + '\u00b0 (yellow); radiance over view angle, peak ' + peak.toFixed(2), 8, 14);
+    c.fillText('light at ' + (l.thetaI * 180 / Math.PI).toFixed(0) + '\u00b0 (yellow), plane at azimuth ' + (l.phi * 180 / Math.PI).toFixed(0) +
+               '\u00b0; radiance over view angle, peak ' + peak.toFixed(2), 8, 14);
   }
 
   // The settings of one picture: s = {program, webgl, mesh, diffuse, specular, roughness,
@@ -287,7 +291,7 @@
 
   // ---- test mode: window.SHADEKIT_TEST = {size, cases: [settings + name]} renders every case
   // without antialiasing and writes {cases: [{name, version, errors, rgb (base64, bottom row
-  // first)}]} into <pre id="result"> for --dump-dom (tests/web_viewer).
+  // first), lobes (where the case asks)}]} into <pre id="result"> for --dump-dom (tests/web_viewer).
   function runTests(t) {
     const out = { cases: [] }, contexts = {};  // one context per WebGL version, reused
     for (const c of t.cases) {
@@ -307,6 +311,8 @@
         let bin = '';
         for (let i = 0; i < px.length; i += 4) bin += String.fromCharCode(px[i], px[i + 1], px[i + 2]);
         r.rgb = btoa(bin);
+        // c.lobes: the polar plot's samples at these azimuths (degrees), as the page plots them.
+        if (c.lobes) r.lobes = c.lobes.map(deg => lobe(gl, Object.assign({}, c, { azimuth: deg * Math.PI / 180 })).values);
       }
       out.cases.push(r);
     }
@@ -338,6 +344,7 @@
       s.roughness = Number($('roughness').value);
       s.shininess = Number($('shininess').value);
       s.nu = logSlider('nu'); s.nv = logSlider('nv');
+      s.azimuth = Number($('azimuth').value) * Math.PI / 180;
       s.F0 = $('f0_ms').checked ? -1 : Number($('f0').value);
       const spec = DATA.programs[s.program].specialized, pairs = DATA.programs[s.program].specializations;
       $('diffuse').disabled = $('specular').disabled = !!spec;
