@@ -43,22 +43,7 @@ if [ -z "$checker" ] || { [ -z "$dir" ] && { [ -z "$shadekit" ] || [ -z "$manife
 fi
 
 # The browser, or a clear one-line message: skip, or fail when a browser is required.
-browser=${SHADEKIT_CHROMIUM:-}
-if [ -z "$browser" ]; then
-  for b in chromium chromium-browser google-chrome; do
-    if command -v "$b" >/dev/null 2>&1; then browser=$(command -v "$b"); break; fi
-  done
-fi
-if [ -z "$browser" ] || ! [ -x "$browser" ]; then
-  why="no chromium, chromium-browser or google-chrome in PATH; install Debian's chromium or set SHADEKIT_CHROMIUM"
-  [ -n "${SHADEKIT_CHROMIUM:-}" ] && why="SHADEKIT_CHROMIUM=$SHADEKIT_CHROMIUM is not an executable"
-  if [ "${SHADEKIT_REQUIRE_BROWSER:-0}" = 1 ]; then
-    echo "FAIL: Chromium not found ($why), and SHADEKIT_REQUIRE_BROWSER=1"
-    exit 1
-  fi
-  echo "SKIP: Chromium not found ($why)"
-  exit 77
-fi
+. "$(dirname "$0")/find_chromium.sh"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/shadekit-webgl.XXXXXX") || exit 1
 browser_pid=""

@@ -64,6 +64,10 @@ FAKE=/nonexistent/chromium check no_browser 2 "--backend browser: SHADEKIT_CHROM
 desktop_args=("${eval_args[@]}")
 desktop_args[4]=450
 check desktop_target 2 "the browser backend runs GLSL ES targets only" ok "${desktop_args[@]}"
+# piglit files are not run in the browser: a skip each, with why.
+printf '[require]\nGLSL >= 1.10\n\n[test]\nclear\n' >"$tmp/x.shader_test"
+check piglit_skipped 0 "piglit .shader_test files run on --backend osmesa or egl, not in the browser" ok \
+  test --backend browser "$tmp/x.shader_test"
 # A hung job, then the next one in a fresh browser: FAIL first, PASS second, two fakes started.
 check hang_then_next 1 ":: second [300es]" hang1 \
   test --backend browser --timeout 3 -I "$here" "$here/half.toml"

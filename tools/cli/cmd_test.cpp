@@ -80,7 +80,16 @@ void add_test(CLI::App& app, Common&, int* exit_code) {
       if (f.extension() == ".shader_test") shader_tests.push_back(f);  // one child for all
       else show(run_function_test_file(f, o));
     }
-    if (!shader_tests.empty()) show(run_piglit_files(shader_tests, o));
+    if (!shader_tests.empty() && o.backend == gl::Backend::Browser) {
+      // shader_runner's GL state (fixed function, desktop GL) has no WebGL counterpart here.
+      std::vector<TestOutcome> skipped;
+      for (const auto& f : shader_tests)
+        skipped.push_back(TestOutcome::make(f.string(), "shader_test", "piglit", TestOutcome::Skip,
+                                            "piglit .shader_test files run on --backend osmesa or egl, not in the browser"));
+      show(skipped);
+    } else if (!shader_tests.empty()) {
+      show(run_piglit_files(shader_tests, o));
+    }
     if (a->format == "json") std::cout << outcomes_json(all) << "\n";
     if (a->format == "junit") std::cout << outcomes_junit(all);
     int pass = 0, fail = 0, skip = 0;
