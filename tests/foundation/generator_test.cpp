@@ -187,4 +187,29 @@ TEST(foundationGenerator, DefineNamingPreludeMacroReplacesItsValue) {
     }
 }
 
+// The compilers' own GL_ macros, as the resolver sees them per target (measured with glslang and
+// Mesa): GL_FRAGMENT_PRECISION_HIGH is 1 from desktop 1.30 and in ES 3.00, absent in 1.20, and
+// ES 1.00's driver's to say (both sides kept); the profile macros from 1.50 on.
+TEST(foundationGenerator, CompilerMacrosPerTarget) {
+  ft::TempDir t;
+  sk::VariantRequest rq;
+  rq.stage = sk::Stage::Fragment;
+  rq.source = t.write("s.frag", "#ifdef GL_FRAGMENT_PRECISION_HIGH\nfloat fph_yes;\n#else\nfloat fph_no;\n#endif\n"
+                                "#ifdef GL_core_profile\nfloat core_yes;\n#endif\n"
+                                "#ifdef GL_compatibility_profile\nfloat compat_yes;\n#endif\nvoid main() {}\n");
+  auto has = [&](const char* target, const char* what) {
+    rq.target = *sk::parse_target(target);
+    sk::Variant v = sk::generate_variant(rq);
+    EXPECT_TRUE(v.ok()) << target;
+    return v.text.find(what) != std::string::npos;
+  };
+  EXPECT_TRUE(has("120", "fph_no") && !has("120", "fph_yes"));
+  EXPECT_TRUE(has("330", "fph_yes") && !has("330", "fph_no"));
+  EXPECT_TRUE(has("300es", "fph_yes") && !has("300es", "fph_no"));
+  EXPECT_TRUE(has("100es", "fph_yes") && has("100es", "fph_no"));
+  EXPECT_TRUE(has("450", "core_yes") && !has("450", "compat_yes"));
+  EXPECT_TRUE(has("450compat", "compat_yes") && !has("450compat", "core_yes"));
+  EXPECT_FALSE(has("120", "core_yes") || has("120", "compat_yes") || has("300es", "core_yes"));
+}
+
 }  // namespace

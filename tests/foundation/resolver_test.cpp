@@ -305,4 +305,36 @@ TEST(foundationResolver, VersionInModuleIsAnError) {
   EXPECT_NE(d->message.find("#version in a source"), std::string::npos);
 }
 
+// A test on a GL_ name that is neither predefined nor known absent (an extension macro, ES
+// 1.00's GL_FRAGMENT_PRECISION_HIGH) is the compiler's to decide: the whole group is kept,
+// every branch with its text, directives included; #elif on one makes the rest the driver's.
+TEST(foundationResolver, DriverMacroKeepsEveryBranch) {
+  TempDir t;
+  t.write("deriv.glsl", "float with_derivatives;\n");
+  fs::path a = t.write("a.frag",
+                       "#ifdef GL_FRAGMENT_PRECISION_HIGH\nfloat high;\n#else\nfloat medium;\n#endif\n"
+                       "#if SK_A && defined(GL_OES_standard_derivatives)\n#include \"deriv.glsl\"\n#endif\n"
+                       "#if SK_B\nfloat b_taken;\n#elif GL_EXT_frag_depth\nfloat frag_depth;\n#else\nfloat neither;\n#endif\n"
+                       "#if SK_A\nfloat a_taken;\n#elif GL_EXT_frag_depth\nfloat never;\n#endif\n");
+  auto r = resolve(a, {}, {{"SK_A", "1"}, {"SK_B", "0"}});
+  ASSERT_TRUE(r.ok());
+  const std::string text = joined(r);
+  for (const char* kept : {"#ifdef GL_FRAGMENT_PRECISION_HIGH", "float high;", "#else", "float medium;",
+                           "float with_derivatives;", "#elif GL_EXT_frag_depth", "float frag_depth;",
+                           "float neither;", "float a_taken;"})
+    EXPECT_NE(text.find(kept), std::string::npos) << kept << " in\n" << text;
+  EXPECT_EQ(text.find("float b_taken;"), std::string::npos) << text;  // SK_B is 0: decided here
+  EXPECT_EQ(text.find("float never;"), std::string::npos) << text;    // SK_A taken: the rest is dead
+  // Predefined, or known absent: decided here as before.
+  sk::ResolveOptions o;
+  o.predefines = {{"GL_FRAGMENT_PRECISION_HIGH", "1"}};
+  auto hi = sk::resolve_file(a, o);
+  EXPECT_EQ(joined(hi).find("float medium;"), std::string::npos);
+  o.predefines.clear();
+  o.absent_gl_macros = {"GL_FRAGMENT_PRECISION_HIGH"};
+  auto lo = sk::resolve_file(a, o);
+  EXPECT_EQ(joined(lo).find("float high;"), std::string::npos);
+  EXPECT_NE(joined(lo).find("float medium;"), std::string::npos);
+}
+
 }  // namespace

@@ -28,6 +28,14 @@ Variant generate_variant(const VariantRequest& req) {
   // The compilers' own predefined macros, so #if in modules sees what the compiler sees.
   ro.predefines.emplace_back("__VERSION__", fmt::format("{}", t.version));
   if (t.es) ro.predefines.emplace_back("GL_ES", "1");
+  // GL_FRAGMENT_PRECISION_HIGH: 1 in ES 3.x and desktop 1.30 on, both stages (measured with
+  // glslang and Mesa), absent below 1.30; in ES 1.00 the driver's to say, so the resolver keeps
+  // both sides of a test on it. The profile macros from 1.50 on. Other GL_ names (extensions)
+  // are the driver's too.
+  if (t.es ? t.version >= 300 : t.version >= 130) ro.predefines.emplace_back("GL_FRAGMENT_PRECISION_HIGH", "1");
+  if (!t.es && t.version >= 150) ro.predefines.emplace_back(t.compat ? "GL_compatibility_profile" : "GL_core_profile", "1");
+  ro.absent_gl_macros = {"GL_ES", "GL_core_profile", "GL_compatibility_profile"};
+  if (!t.es) ro.absent_gl_macros.push_back("GL_FRAGMENT_PRECISION_HIGH");
   for (const auto& d : req.defines) ro.predefines.push_back(d);
   ResolveResult r = req.source_text ? resolve_source(*req.source_text, ro) : resolve_file(req.source, ro);
   v.diags = r.diags;

@@ -1,5 +1,7 @@
 #include "resolve/resolver.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <optional>
@@ -62,7 +64,11 @@ struct Cond {
   bool taken;       // some branch of this #if was taken
   bool seen_else;
   int line;
+  bool driver = false;  // decided by the compiler (a GL_ macro only it knows): every branch kept
 };
+
+// How a condition reads here: true, false, or the driver's to decide.
+enum class Test { False, True, Driver };
 
 class Resolver {
  public:
@@ -168,17 +174,19 @@ class Resolver {
       int rest_col = rest.empty() ? col : static_cast<int>(rest.data() - code.data()) + 1;
       std::string emit = text;
       if (name == "if" || name == "ifdef" || name == "ifndef") {
-        bool v = false;
-        if (active) v = test(name, rest, f, line, rest_col);
-        conds.push_back({active, active && v, active && v, false, line});
+        Test v = active ? test(name, rest, f, line, rest_col) : Test::False;
+        if (v == Test::Driver) conds.push_back({active, active, false, false, line, true});
+        else conds.push_back({active, active && v == Test::True, active && v == Test::True, false, line});
       } else if (name == "elif" || name == "else") {
         if (conds.empty() || conds.back().seen_else) {
           error(f.display, line, col, fmt::format("#{} without a matching #if", name));
         } else {
           Cond& c = conds.back();
-          bool v = name == "else" ? true : (c.parent_active && !c.taken && test("if", rest, f, line, rest_col));
-          c.active = c.parent_active && !c.taken && v;
-          c.taken = c.taken || c.active;
+          Test v = name == "else" || c.driver || !c.parent_active || c.taken ? Test::True
+                                                                             : test("if", rest, f, line, rest_col);
+          if (v == Test::Driver) c.driver = true;  // from here on the compiler chooses
+          c.active = c.driver ? c.parent_active : c.parent_active && !c.taken && v == Test::True;
+          c.taken = c.taken || (c.active && !c.driver);
           c.seen_else = name == "else";
         }
       } else if (name == "endif") {
@@ -211,16 +219,34 @@ class Resolver {
     stack_.pop_back();
   }
 
-  bool test(std::string_view kind, std::string_view rest, const SourceFile& f, int line, int col) {
+  // A GL_ name neither defined here nor known to be absent: only the compiler knows it.
+  bool driver_macro(std::string_view n) const {
+    return n.size() > 3 && n.substr(0, 3) == "GL_" && !macros_.defined(std::string(n)) &&
+           std::find(opts_.absent_gl_macros.begin(), opts_.absent_gl_macros.end(), n) == opts_.absent_gl_macros.end();
+  }
+
+  Test test(std::string_view kind, std::string_view rest, const SourceFile& f, int line, int col) {
     if (kind == "ifdef" || kind == "ifndef") {
       std::string n(rest);
-      if (n.empty()) { error(f.display, line, col, fmt::format("#{} needs a macro name", kind)); return false; }
-      return macros_.defined(n) == (kind == "ifdef");
+      if (n.empty()) { error(f.display, line, col, fmt::format("#{} needs a macro name", kind)); return Test::False; }
+      if (driver_macro(n)) return Test::Driver;
+      return macros_.defined(n) == (kind == "ifdef") ? Test::True : Test::False;
+    }
+    for (std::size_t i = 0; i < rest.size();) {  // any identifier of the driver's in the expression
+      unsigned char c = static_cast<unsigned char>(rest[i]);
+      if (!std::isalpha(c) && c != '_') {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < rest.size() && (std::isalnum(static_cast<unsigned char>(rest[j])) || rest[j] == '_')) ++j;
+      if (driver_macro(rest.substr(i, j - i))) return Test::Driver;
+      i = j;
     }
     std::string err;
     auto v = macros_.evaluate(rest, &err);
-    if (!v) { error(f.display, line, col, err); return false; }
-    return *v != 0;
+    if (!v) { error(f.display, line, col, err); return Test::False; }
+    return *v != 0 ? Test::True : Test::False;
   }
 
   void define(std::string_view rest) {

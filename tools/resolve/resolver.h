@@ -36,6 +36,12 @@ struct ResolveOptions {
   // Macros visible to #if while resolving (target macros, -D, manifest defines), in order.
   std::vector<std::pair<std::string, std::string>> predefines;
   SourceCache* cache = nullptr;  // optional; a private cache is used when null
+  // GL_ names (reserved to the implementation, GLSL 4.60 section 3.4) that the target's
+  // compiler is known not to define. A condition on any other GL_ name that is not predefined
+  // (GL_FRAGMENT_PRECISION_HIGH in ES 1.00, extension macros such as
+  // GL_OES_standard_derivatives) is the driver's to decide: its whole #if group is kept, every
+  // branch with its text, and the compiler chooses.
+  std::vector<std::string> absent_gl_macros;
 };
 
 struct ResolvedLine {
