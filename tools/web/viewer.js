@@ -229,8 +229,8 @@
     });
     c.stroke(); c.lineWidth = 1;
     c.fillStyle = '#ddd'; c.font = '12px sans-serif';
-    c.fillText('light at ' + (l.thetaI * 180 / Math.PI).toFixed(0) + '\u00b0 (yellow), plane at azimuth ' + (l.phi * 180 / Math.PI).toFixed(0) +
-               '\u00b0; radiance over view angle, peak ' + peak.toFixed(2), 8, 14);
+    c.fillText('light at ' + (l.thetaI * 180 / Math.PI).toFixed(0) + '\u00b0 (yellow), plane at azimuth ' + (l.phi * 180 / Math.PI).toFixed(0) + '\u00b0', 8, 14);
+    c.fillText('radiance over view angle, peak ' + peak.toFixed(2), 8, h - 5);
   }
 
   // The settings of one picture: s = {program, webgl, mesh, diffuse, specular, roughness,
