@@ -14,6 +14,8 @@ export MESA_SHADER_CACHE_DIR=$tmp/mesa-cache
 mkdir -p "$tmp/t"
 printf 'x\n1\n2\n' >"$tmp/in.csv"
 passed=0 failed=0
+# Whether pid runs (a zombie does not: one whose parent was killed waits for init to reap it).
+alive() { [ -r "/proc/$1/stat" ] && [ "$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null)" != Z ]; }
 
 # check NAME WANT_STATUS WANT_TEXT MODE [shadekit args...]: runs shadekit with the fake browser
 # in MODE, with its own TMPDIR; WANT_TEXT must appear in its output.
@@ -32,7 +34,7 @@ check() {
   [ "$want_status" = 0 ] || [ ! -e "$tmp/out.csv" ] || why="${why:+$why; }an output file was written"
   local p
   for p in $(cat "$pidfile"); do
-    kill -0 "$p" 2>/dev/null && why="${why:+$why; }the fake browser (pid $p) is still running"
+    alive "$p" && why="${why:+$why; }the fake browser (pid $p) is still running"
   done
   [ -z "$(ls -A "$tmp/t")" ] || why="${why:+$why; }left in TMPDIR: $(ls "$tmp/t" | tr '\n' ' ')"
   if [ -z "$why" ]; then
@@ -73,5 +75,32 @@ check hang_then_next 1 ":: second [300es]" hang1 \
   test --backend browser --timeout 3 -I "$here" "$here/half.toml"
 grep -q "^FAIL .*:: first \[300es\]" "$tmp/log" && grep -q "^PASS .*:: second \[300es\]" "$tmp/log" && [ "$(wc -l <"$tmp/pids.hang_then_next")" = 2 ] ||
   { echo "FAIL hang_then_next: expected the first test to fail and a second browser"; failed=$((failed + 1)); }
+# A run killed by SIGKILL: its browser dies with it (PR_SET_PDEATHSIG), its profile folder stays
+# (nothing of shadekit runs after SIGKILL) until the next run removes it as a leftover.
+rm -rf "$tmp/t"/*
+: >"$tmp/pids.killed"
+FAKE_CHROMIUM_MODE=hang FAKE_CHROMIUM_PIDFILE=$tmp/pids.killed SHADEKIT_CHROMIUM=$here/fake_chromium.py TMPDIR=$tmp/t \
+  "$shadekit" "${eval_args[@]}" >/dev/null 2>&1 &
+victim=$!
+for _ in $(seq 100); do [ -s "$tmp/pids.killed" ] && break; sleep 0.05; done
+sleep 0.3
+kill -KILL "$victim"
+wait "$victim" 2>/dev/null
+sleep 0.5
+why=""
+for p in $(cat "$tmp/pids.killed"); do alive "$p" && why="the fake browser (pid $p) outlived its killed parent"; done
+left=("$tmp"/t/shadekit-browser.*)
+[ -d "${left[0]}" ] || why="${why:+$why; }no profile folder left by the killed run (the test needs one)"
+[ -d "${left[0]}" ] && touch -d '2 minutes ago' "${left[0]}"
+FAKE_CHROMIUM_MODE=ok SHADEKIT_CHROMIUM=$here/fake_chromium.py TMPDIR=$tmp/t "$shadekit" "${eval_args[@]}" >/dev/null 2>&1 ||
+  why="${why:+$why; }the next run failed"
+[ -z "$(ls -A "$tmp/t")" ] || why="${why:+$why; }left in TMPDIR after the next run: $(ls "$tmp/t" | tr '\n' ' ')"
+if [ -z "$why" ]; then
+  echo "PASS killed_run_leftover_removed"
+  passed=$((passed + 1))
+else
+  echo "FAIL killed_run_leftover_removed: $why"
+  failed=$((failed + 1))
+fi
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]

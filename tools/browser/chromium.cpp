@@ -3,7 +3,9 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +13,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,6 +55,24 @@ std::vector<pid_t> processes_naming(const std::string& dir) {
   return out;
 }
 
+// Removes the profile folders of earlier runs that died without ending their browser (a
+// SIGKILL): each folder is flock()ed by its process for its whole life, so one that can be
+// locked, and is over a minute old (not one another run has just made and not yet locked), is
+// a leftover.
+void remove_leftovers(const std::string& tmp) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(tmp, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("shadekit-browser.", 0) != 0 || !e.is_directory(ec)) continue;
+    struct stat st {};
+    if (stat(e.path().c_str(), &st) != 0 || st.st_uid != getuid() || time(nullptr) - st.st_mtime < 60) continue;
+    int fd = open(e.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) fs::remove_all(e.path(), ec);
+    close(fd);
+  }
+}
+
 }  // namespace
 
 std::string find_chromium(std::string* why) {
@@ -69,8 +90,10 @@ std::string find_chromium(std::string* why) {
 
 std::unique_ptr<ChromiumProcess> ChromiumProcess::start(const std::string& binary, std::string* error) {
   std::unique_ptr<ChromiumProcess> p(new ChromiumProcess());
-  const char* tmp = std::getenv("TMPDIR");
-  std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/shadekit-browser.XXXXXX";
+  const char* tmp_env = std::getenv("TMPDIR");
+  const std::string tmp = tmp_env && *tmp_env ? tmp_env : "/tmp";
+  remove_leftovers(tmp);
+  std::string templ = tmp + "/shadekit-browser.XXXXXX";
   std::vector<char> buf(templ.begin(), templ.end());
   buf.push_back('\0');
   if (!mkdtemp(buf.data())) {
@@ -78,6 +101,10 @@ std::unique_ptr<ChromiumProcess> ChromiumProcess::start(const std::string& binar
     return nullptr;
   }
   p->dir_ = buf.data();
+  // Held until end(): the mark of a live run for remove_leftovers (close-on-exec: the browser
+  // does not inherit it, so the lock goes with this process).
+  p->lock_fd_ = open(p->dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (p->lock_fd_ >= 0) flock(p->lock_fd_, LOCK_EX);
   for (const char* sub : {"/profile", "/home", "/config", "/cache", "/tmp"}) fs::create_directories(p->dir_ + sub);
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
@@ -160,6 +187,8 @@ void ChromiumProcess::end() {
     fs::remove_all(dir_, ec);
     dir_.clear();
   }
+  if (lock_fd_ >= 0) close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 std::string ChromiumProcess::log_tail() const {

@@ -1,7 +1,8 @@
 // Headless Chromium as a child process that speaks the DevTools protocol on a socket (its
 // --remote-debugging-pipe: commands in on fd 3, replies out on fd 4, each message ended by a
 // NUL). The process gets a fresh profile in a temporary folder; ending it ends every process
-// it started and removes that folder.
+// it started and removes that folder. The browser dies with its parent however that ends; a
+// folder left by a parent that was killed is removed by the next start (it is unlocked).
 #pragma once
 #include <sys/types.h>
 
@@ -35,6 +36,7 @@ class ChromiumProcess {
   pid_t pid_ = -1;
   int fd_ = -1;
   std::string dir_;  // temporary folder: profile, home, log
+  int lock_fd_ = -1; // dir_ open and flock()ed while this process lives
 };
 
 }  // namespace sk::browser
