@@ -3,8 +3,7 @@
 # Driven by tests/browser/run_webgl_check.sh; skipped (77) without Chromium unless
 # SHADEKIT_REQUIRE_BROWSER=1. See docs/web-viewer.md, "Tests".
 add_executable(viewer_check viewer_check.cpp)
-target_include_directories(viewer_check SYSTEM PRIVATE /usr/include)
-target_link_libraries(viewer_check PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(viewer_check PRIVATE shadekit_core nlohmann_json::nlohmann_json)  # sk::read_png
 
 foreach(kind pixels plant ui)
   set(extra "")

@@ -12,17 +12,9 @@
 //       compares each case's read-back pixels with its reference PNG (tolerance below), or
 //       checks that the planted error is reported at its module and line; any CONSOLE line of
 //       the browser's log fails. Exit 0 all passed, 1 otherwise.
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -33,6 +25,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "render/png_writer.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
@@ -399,10 +393,20 @@ int report(const fs::path& dom_path, const fs::path& log_path) {
     if (!errors.empty()) { fail("compile, link or GL error"); continue; }
     std::string lobe_note;
     if (c.contains("lobes") && !check_lobes(c, *r, &lobe_note)) { fail(lobe_note); continue; }
-    int w = 0, h = 0, ch = 0;
-    std::unique_ptr<unsigned char, decltype(&stbi_image_free)> ref(
-        stbi_load(c["ref"].get<std::string>().c_str(), &w, &h, &ch, 3), stbi_image_free);
-    if (!ref || w != n || h != n) { fail("cannot read the reference " + c["ref"].get<std::string>()); continue; }
+    sk::Image ref_img;
+    std::string png_error;
+    if (!sk::read_png(c["ref"].get<std::string>(), &ref_img, &png_error) || ref_img.width != n || ref_img.height != n) {
+      fail("cannot read the reference " + c["ref"].get<std::string>() + (png_error.empty() ? "" : ": " + png_error));
+      continue;
+    }
+    // Back to the PNG's 8-bit values, top row first (read_png gives GL order, bottom first).
+    std::vector<unsigned char> ref_rgb(static_cast<std::size_t>(n) * n * 3);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        for (int k = 0; k < 3; ++k)
+          ref_rgb[(static_cast<std::size_t>(y) * n + x) * 3 + k] = static_cast<unsigned char>(
+              std::lround(255.0f * ref_img.rgba[(static_cast<std::size_t>(n - 1 - y) * n + x) * 4 + k]));
+    const unsigned char* ref = ref_rgb.data();
     std::vector<unsigned char> px = base64(r->value("rgb", ""));
     if (px.size() != static_cast<std::size_t>(n * n * 3)) { fail("read-back has " + std::to_string(px.size()) + " bytes"); continue; }
     const int tol = c.value("tolerance", kTolerance);
@@ -419,9 +423,9 @@ int report(const fs::path& dom_path, const fs::path& log_path) {
         bool edge = false;
         for (int yy = std::max(0, y - 1); yy <= std::min(n - 1, y + 1); ++yy)
           for (int xx = std::max(0, x - 1); xx <= std::min(n - 1, x + 1); ++xx)
-            edge = edge || background(px.data(), yy, xx, true) != background(ref.get(), yy, xx, false);
+            edge = edge || background(px.data(), yy, xx, true) != background(ref, yy, xx, false);
         int d = 0;
-        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(at(px.data(), y, x, k, true) - at(ref.get(), y, x, k, false)));
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(at(px.data(), y, x, k, true) - at(ref, y, x, k, false)));
         if (edge) {
           edge_pixels += d > tol;
           continue;
