@@ -99,7 +99,8 @@ bool CdpClient::call(const std::string& method, const nlohmann::json& params, co
   char buf[1 << 16];
   for (;;) {
     // Every complete message already read: events noted, our reply returned.
-    for (std::size_t end; (end = inbox_.find('\0')) != std::string::npos;) {
+    for (std::size_t end; (end = inbox_.find('\0', scanned_)) != std::string::npos;) {
+      scanned_ = 0;
       nlohmann::json m = nlohmann::json::parse(inbox_.begin(), inbox_.begin() + static_cast<std::ptrdiff_t>(end),
                                                nullptr, false);
       inbox_.erase(0, end + 1);
@@ -124,6 +125,7 @@ bool CdpClient::call(const std::string& method, const nlohmann::json& params, co
       if (timed_out) *timed_out = true;
       return false;
     }
+    scanned_ = inbox_.size();  // no NUL up to here: a long reply is scanned once, not per read
     ssize_t n = read(process_->fd(), buf, sizeof buf);
     if (n > 0) {
       inbox_.append(buf, static_cast<std::size_t>(n));

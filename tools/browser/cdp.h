@@ -31,7 +31,8 @@ class CdpClient {
 
   ChromiumProcess* process_;
   int next_id_ = 1;
-  std::string inbox_;  // bytes read after the last complete message
+  std::string inbox_;         // bytes read after the last complete message
+  std::size_t scanned_ = 0;   // inbox_ holds no NUL before this offset
   std::vector<std::string> problems_;
 };
 
