@@ -17,6 +17,18 @@ passed=0 failed=0
 # Whether pid runs (a zombie does not: one whose parent was killed waits for init to reap it).
 alive() { [ -r "/proc/$1/stat" ] && [ "$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null)" != Z ]; }
 
+# verdict NAME WHY [LOG]: PASS when WHY is empty, else FAIL with WHY (and LOG indented).
+verdict() {
+  if [ -z "$2" ]; then
+    echo "PASS $1"
+    passed=$((passed + 1))
+  else
+    echo "FAIL $1: $2"
+    [ -n "${3:-}" ] && sed 's/^/    /' "$3"
+    failed=$((failed + 1))
+  fi
+}
+
 # check NAME WANT_STATUS WANT_TEXT MODE [shadekit args...]: runs shadekit with the fake browser
 # in MODE, with its own TMPDIR; WANT_TEXT must appear in its output.
 check() {
@@ -37,14 +49,7 @@ check() {
     alive "$p" && why="${why:+$why; }the fake browser (pid $p) is still running"
   done
   [ -z "$(ls -A "$tmp/t")" ] || why="${why:+$why; }left in TMPDIR: $(ls "$tmp/t" | tr '\n' ' ')"
-  if [ -z "$why" ]; then
-    echo "PASS $name ($((SECONDS - start)) s)"
-    passed=$((passed + 1))
-  else
-    echo "FAIL $name: $why"
-    sed 's/^/    /' "$tmp/log"
-    failed=$((failed + 1))
-  fi
+  verdict "$name ($((SECONDS - start)) s)" "$why" "$tmp/log"
 }
 
 eval_args=(eval --backend browser --target 300es -I "$here" --module sk_probe/half.glsl --function sk_probe_half
@@ -95,12 +100,6 @@ left=("$tmp"/t/shadekit-browser.*)
 FAKE_CHROMIUM_MODE=ok SHADEKIT_CHROMIUM=$here/fake_chromium.py TMPDIR=$tmp/t "$shadekit" "${eval_args[@]}" >/dev/null 2>&1 ||
   why="${why:+$why; }the next run failed"
 [ -z "$(ls -A "$tmp/t")" ] || why="${why:+$why; }left in TMPDIR after the next run: $(ls "$tmp/t" | tr '\n' ' ')"
-if [ -z "$why" ]; then
-  echo "PASS killed_run_leftover_removed"
-  passed=$((passed + 1))
-else
-  echo "FAIL killed_run_leftover_removed: $why"
-  failed=$((failed + 1))
-fi
+verdict killed_run_leftover_removed "$why"
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]
