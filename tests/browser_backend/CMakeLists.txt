@@ -22,6 +22,6 @@ foreach(f ${browser_function_tests})
 endforeach()
 add_test(NAME browser_backend/protocol COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/protocol_test.sh $<TARGET_FILE:shadekit>)
 set_tests_properties(browser_backend/protocol PROPERTIES TIMEOUT 180 LABELS browser)
-add_test(NAME browser_backend/spin
-         COMMAND ${with_chromium} ${CMAKE_CURRENT_SOURCE_DIR}/spin_test.sh $<TARGET_FILE:shadekit>)
-set_tests_properties(browser_backend/spin PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
+add_test(NAME browser_backend/real_chromium
+         COMMAND ${with_chromium} ${CMAKE_CURRENT_SOURCE_DIR}/real_chromium_test.sh $<TARGET_FILE:shadekit>)
+set_tests_properties(browser_backend/real_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)

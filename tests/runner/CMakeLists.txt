@@ -36,7 +36,7 @@ add_test(NAME runner/eval_bad_number
 set_tests_properties(runner/watchdog_kills_a_hung_shader runner/eval_csv runner/eval_bad_header
                      runner/eval_bad_number PROPERTIES ENVIRONMENT "${SHADEKIT_TEST_ENV}")
 # E (docs/function-tests.md): S from the double reference, its floor, E's special values.
-shadekit_gtest(runner_tests SOURCES sensitivity_test.cpp metamorphic_test.cpp LIBS shadekit_core)
+shadekit_gtest(runner_tests SOURCES sensitivity_test.cpp metamorphic_test.cpp compile_log_test.cpp LIBS shadekit_core)
 # E alone passes an exact function whose relative error reaches 1e-3 at grazing angles, and
 # the same for a variant against a glsl oracle in the registry; E catches a 1e-5 defect; E
 # without a double reference is an error that says so; the report is the same on every run.

@@ -186,14 +186,14 @@ GpuRunResult run_browser_jobs(std::vector<GpuJob>& jobs, const GpuOptions& o) {
       j.error = j.name + ": the runner returned no result";
       continue;
     }
-    if (!v.value("ok", false)) {
-      j.error = v.value("error", "failed");
+    std::string reported;
+    for (const auto& p : problems) reported += (reported.empty() ? "" : "; ") + p;
+    if (!v.value("ok", false)) {  // the runner's own error (compile log, ...), and what the page logged
+      j.error = v.value("error", "failed") + (reported.empty() ? "" : "; the page reported " + reported);
       continue;
     }
-    if (!problems.empty()) {
-      std::string all;
-      for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
-      j.error = fmt::format("{}: the page reported {}", j.name, all);
+    if (!reported.empty()) {
+      j.error = fmt::format("{}: the page reported {}", j.name, reported);
       continue;
     }
     const std::size_t want = static_cast<std::size_t>(j.width) * static_cast<std::size_t>(j.height) * 4;

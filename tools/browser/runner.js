@@ -64,12 +64,12 @@ function sk_build(gl, job) {
     gl.compileShader(s);
     if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) {
       compiled = false;
-      logs.push(shaders[i][2] + ' shader: ' + gl.getShaderInfoLog(s));
+      logs.push('(' + shaders[i][2] + ' shader)\n' + gl.getShaderInfoLog(s));
     }
     gl.attachShader(prog, s);
     gl.deleteShader(s);  // freed with the program
   }
-  if (!compiled) { gl.deleteProgram(prog); return { error: 'compile failed: ' + logs.join('') }; }
+  if (!compiled) { gl.deleteProgram(prog); return { error: 'compile failed ' + logs.join('\n') }; }
   gl.linkProgram(prog);
   if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) {
     var log = gl.getProgramInfoLog(prog);

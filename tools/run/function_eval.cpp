@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "common/huge_pages.h"
 #include "generate/variant.h"
+#include "validate/compiler_log.h"
 
 namespace sk {
 namespace fs = std::filesystem;
@@ -86,7 +88,7 @@ const char* kVertexSource =
     "void main() { gl_Position = vec4(SK_VERTEX.xy, 0.0, 1.0); }\n";
 
 bool generate(const EvalSpec& s, Stage stage, const std::string& text, std::string* out,
-              std::vector<Diagnostic>* diags) {
+              std::vector<Diagnostic>* diags, std::shared_ptr<const LineMap>* map = nullptr) {
   SourceFile f;
   f.path = fs::current_path() / fmt::format("<eval {}>.{}", s.fn.name, stage_extension(stage));
   f.display = fmt::format("<test shader for {} on {}>", s.fn.name, s.target.name());
@@ -101,7 +103,24 @@ bool generate(const EvalSpec& s, Stage stage, const std::string& text, std::stri
   diags->insert(diags->end(), v.diags.begin(), v.diags.end());
   if (!v.ok()) return false;
   *out = v.text_plain;
+  if (map) *map = std::make_shared<const LineMap>(std::move(v.map));
   return true;
+}
+
+// A driver's compile log read back to module:line through the fragment's line map: the
+// message as it came, then one "file:line: error: ..." line per located message (ANGLE writes
+// glslang's "ERROR: 0:12: ..." form, Mesa "0:12(5): error: ..."), in the module's terms.
+std::string explain(const GpuJob& j, const std::string& module) {
+  if (!j.fragment_map || j.error.find("compile failed") == std::string::npos) return j.error;
+  std::string log = j.error;  // the GL runner writes "compile failed: <log>" on one line
+  for (std::size_t at = 0; (at = log.find("failed: ", at)) != std::string::npos;) log[at + 7] = '\n';
+  std::vector<Diagnostic> ds = parse_glslang_log(log, j.fragment_map.get(), module);
+  auto mesa = parse_mesa_log(log, j.fragment_map.get(), module);
+  ds.insert(ds.end(), mesa.begin(), mesa.end());
+  std::string out = j.error;
+  for (const auto& d : ds)
+    if (d.line > 0 && d.file.find("<shadekit prelude") == std::string::npos) out += "\n    " + format_gcc(d);
+  return out;
 }
 
 }  // namespace
@@ -167,7 +186,7 @@ bool make_eval_jobs(const EvalSpec& s, std::vector<GpuJob>* jobs, std::vector<Di
     GpuJob j;
     j.name = fmt::format("{} on {}", s.fn.name, s.target.name());
     j.vertex = vert;
-    if (!generate(s, Stage::Fragment, fragment_source(s, pass), &j.fragment, diags)) return false;
+    if (!generate(s, Stage::Fragment, fragment_source(s, pass), &j.fragment, diags, &j.fragment_map)) return false;
     j.width = w;
     j.height = h;
     // The last pass takes the textures; earlier ones copy them.
@@ -185,7 +204,7 @@ bool collect_eval_results(const EvalSpec& s, const std::vector<GpuJob>& jobs, st
   for (int pass = 0; pass < jobs_needed(s.fn); ++pass) {
     const GpuJob& j = jobs[first + static_cast<std::size_t>(pass)];
     if (!j.ok) {
-      *error = j.error;
+      *error = explain(j, s.module);
       return false;
     }
     for (int c = 0; c < s.cases; ++c)

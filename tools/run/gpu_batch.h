@@ -2,9 +2,11 @@
 // driver that hangs) costs a timeout and a message naming the job, never a hung run.
 // The parent prepares every shader text; the child only creates the context and draws.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "common/line_map.h"
 #include "gl/context.h"
 
 namespace sk {
@@ -14,6 +16,9 @@ struct GpuJob {
   std::string vertex, fragment;    // complete shader texts
   int width = 1, height = 1;       // output size; inputs have the same size
   std::vector<std::vector<float>> inputs;  // RGBA32F textures, bound to units 0.. as sk_in0..
+  // The fragment text's line map, where the job came from generated sources: a compile log
+  // is then read back to module:line (function_eval.h, collect_eval_results).
+  std::shared_ptr<const LineMap> fragment_map;
   // Filled by run_gpu_jobs:
   std::vector<float> output;       // width*height*4 floats, row-major from row 0
   bool ok = false;

@@ -1,5 +1,5 @@
 // A function that never returns for x > 0 (y runs up to +inf, and inf > 0 stays true): the
-// browser backend must give up on it after --timeout and end the browser (spin_test.sh).
+// browser backend must give up on it after --timeout and end the browser (real_chromium_test.sh).
 #ifndef SK_PROBE_SPIN_GLSL
 #define SK_PROBE_SPIN_GLSL
 float sk_probe_spin(float x) {
