@@ -47,7 +47,7 @@ common() {
   sleep 1  # the browser's own children see their parent gone and exit
   local left=0 f
   for f in /proc/[0-9]*/cmdline; do  # (a grep over the list would find its own command line)
-    tr '\0' ' ' <"$f" 2>/dev/null | grep -qF -- "$tmp/t/" && left=$((left + 1))
+    { tr '\0' ' ' <"$f"; } 2>/dev/null | grep -qF -- "$tmp/t/" && left=$((left + 1))  # (gone meanwhile: not left)
   done
   [ "$left" = 0 ] || why="${why:+$why; }$left browser process(es) left"
   [ -z "$(ls -A "$tmp/t")" ] || why="${why:+$why; }left in TMPDIR: $(ls "$tmp/t" | tr '\n' ' ')"
