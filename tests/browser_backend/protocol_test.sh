@@ -5,29 +5,8 @@
 # jobs after it run in a fresh browser. See docs/browser-backend.md, "Tests".
 #
 #   protocol_test.sh SHADEKIT
-set -uo pipefail
-shadekit=${1:?usage: protocol_test.sh SHADEKIT}
-here=$(cd "$(dirname "$0")" && pwd)
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/shadekit-protocol.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-export MESA_SHADER_CACHE_DIR=$tmp/mesa-cache
-mkdir -p "$tmp/t"
+. "$(dirname "$0")/test_lib.sh" protocol "$@"
 printf 'x\n1\n2\n' >"$tmp/in.csv"
-passed=0 failed=0
-# Whether pid runs (a zombie does not: one whose parent was killed waits for init to reap it).
-alive() { [ -r "/proc/$1/stat" ] && [ "$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null)" != Z ]; }
-
-# verdict NAME WHY [LOG]: PASS when WHY is empty, else FAIL with WHY (and LOG indented).
-verdict() {
-  if [ -z "$2" ]; then
-    echo "PASS $1"
-    passed=$((passed + 1))
-  else
-    echo "FAIL $1: $2"
-    [ -n "${3:-}" ] && sed 's/^/    /' "$3"
-    failed=$((failed + 1))
-  fi
-}
 
 # check NAME WANT_STATUS WANT_TEXT MODE [shadekit args...]: runs shadekit with the fake browser
 # in MODE, with its own TMPDIR; WANT_TEXT must appear in its output.

@@ -7,15 +7,8 @@
 #   glslang and Mesa accept: the job fails with ANGLE's log, read back to the module's line.
 #
 #   real_chromium_test.sh SHADEKIT
-set -uo pipefail
-shadekit=${1:?usage: real_chromium_test.sh SHADEKIT}
-here=$(cd "$(dirname "$0")" && pwd)
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/shadekit-chromium.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-export MESA_SHADER_CACHE_DIR=$tmp/mesa-cache
-mkdir -p "$tmp/t"
+. "$(dirname "$0")/test_lib.sh" chromium "$@"
 printf 'x\n1\n' >"$tmp/in.csv"
-passed=0 failed=0
 
 # run NAME TARGET MODULE FUNCTION: shadekit eval in the browser, output in $tmp/log, status in $status.
 run() {
@@ -25,17 +18,6 @@ run() {
     --function "$4" --inputs "$tmp/in.csv" --out "$tmp/out.csv" --timeout 5 >"$tmp/log" 2>&1
   status=$?
   took=$((SECONDS - start))
-}
-# verdict NAME WHY: PASS when WHY is empty, else FAIL with WHY and the output.
-verdict() {
-  if [ -z "$2" ]; then
-    echo "PASS $1 ($took s)"
-    passed=$((passed + 1))
-  else
-    echo "FAIL $1: $2"
-    sed 's/^/    /' "$tmp/log"
-    failed=$((failed + 1))
-  fi
 }
 # common WANT_TEXT: exit 1, WANT_TEXT in the output, no output file, no browser process or folder.
 common() {
@@ -55,14 +37,14 @@ common() {
 }
 
 run spin 300es sk_probe/spin.glsl sk_probe_spin
-verdict spin "$(common "sk_probe_spin on 300es: no result after 5 s (a shader that never terminates?); the browser was killed")"
+verdict "spin ($took s)" "$(common "sk_probe_spin on 300es: no result after 5 s (a shader that never terminates?); the browser was killed")" "$tmp/log"
 
 run loop 100es sk_probe/loop.glsl sk_probe_loop
 why=$(common "Loop index cannot be compared with non-constant expression")
 line=$(grep -n "for (float i" "$here/sk_probe/loop.glsl" | cut -d: -f1)
 grep -q "sk_probe/loop.glsl:$line: error: 'i' : Loop index" "$tmp/log" ||
   why="${why:+$why; }ANGLE's error is not read back to sk_probe/loop.glsl:$line"
-verdict loop "$why"
+verdict "loop ($took s)" "$why" "$tmp/log"
 
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]
