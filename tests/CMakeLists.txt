@@ -25,8 +25,8 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${shadekit_env_script}
 # shadekit_gtest(NAME SOURCES... LIBS ...): one gtest binary, each TEST one ctest test.
 function(shadekit_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/gtest_main.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} shadekit_gl GTest::gtest)
   target_compile_definitions(${name} PRIVATE SHADEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SHADEKIT_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,8 +1,13 @@
 // shadekit: resolve, generate, validate, (test, lint, bench, render) GLSL shader modules.
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
+#include "browser/browser_jobs.h"
 #include "cli/commands.h"
+#include "gl/context.h"
 
 int main(int argc, char** argv) {
   // Mesa must never write its shader cache into ~/.cache behind the user's back.
@@ -44,6 +49,15 @@ int main(int argc, char** argv) {
   } catch (const sk::InputError& e) {
     std::cerr << sk::format_gcc(e.diag) << "\n";
     return 2;
+  }
+  if (sk::gl::process_has_context()) {
+    // A GL context was made in this process: Mesa 22.3.6's llvmpipe exit handler can deadlock
+    // (it joins a rasterizer thread waiting at a barrier), so leave without exit handlers,
+    // after ending the browser the browser backend may keep.
+    sk::browser::end_browser();
+    std::cout.flush();
+    std::fflush(nullptr);
+    _exit(exit_code);
   }
   return exit_code;
 }
