@@ -8,7 +8,7 @@
 // Functions:
 //   sk_ward(N, L, V, roughness)                   tan^2 = |N x h|^2/(N.h)^2, h = L + V unnormalized
 //                                                 (a ratio: no normalize; well conditioned)
-//   sk_ward_fast(N, L, V, roughness)              the same on the plain sum (no sk_half_sum), one inversesqrt
+//   sk_ward_fast(N, L, V, roughness)              retired: sk_ward itself (see there)
 //   sk_ward_anisotropic(N, L, V, X, Y, ax, ay)    X, Y unit tangents of ax, ay
 // N, L, V unit; r, ax, ay in [0, 1]. The other form exp(-2((H.X/ax)^2+(H.Y/ay)^2)/(1 + H.N))
 // seen in GLSL libraries is a different function and is not used.
@@ -21,6 +21,12 @@
 //   limit 0 (no inf/0).
 // - tan^2/r^2 amplifies any absolute error of tan^2 by 1/r^2 (1e6 at r = 1e-3): sk_ward takes
 //   tan^2 from the cross product |N x H|^2 (relative accuracy near H = N), not from 1 - c^2.
+// - h is the plain sum L + V, not sk_half_sum(L, V): the Wards see H only through the ratios
+//   tan^2 and (H.X/H.N, H.Y/H.N), and the length correction that Blinn-Phong, Cook-Torrance and
+//   Ashikhmin-Shirley need near backscatter buys them nothing the tests resolve (every Ward test
+//   passes without it, max E 7.53 -> 8.65 isotropic, 6.61 -> 7.06 anisotropic, on the
+//   grazing metamorphic set and a frame sweep) at 2.0-2.2 of their 12.6-12.8 Ir/eval on llvmpipe: the guard
+//   ledger, docs/bench/guards.
 #ifndef SK_WARD_GLSL
 #define SK_WARD_GLSL
 
@@ -42,35 +48,28 @@ float sk_ward_lobe(vec3 N, vec3 h, float hn, float roughness, float a, float b) 
 
 float sk_ward_g(sk_geometry g, float roughness) {
   if (!(g.nl > 0.0) || !(g.nv > 0.0)) return 0.0;    // light or viewer below the horizon
-  // h: L + V of the unit vectors (sk_half_sum); max(0,N.L)/sqrt(N.L N.V) = sqrt(N.L)/sqrt(N.V)
-  return sk_ward_lobe(g.N, g.h, g.hn, roughness, sqrt(g.nl), sqrt(g.nv));
+  // h = L + V (the plain sum, header), N.h = N.L + N.V (2 dots already made: 1 add);
+  // max(0,N.L)/sqrt(N.L N.V) = sqrt(N.L)/sqrt(N.V)
+  return sk_ward_lobe(g.N, g.L + g.V, g.nl + g.nv, roughness, sqrt(g.nl), sqrt(g.nv));  // 2 sqrt
 }
 
 float sk_ward(vec3 N, vec3 L, vec3 V, float roughness) {
   return sk_ward_g(sk_make_geometry(N, L, V), roughness);
 }
 
-// The cheaper form: sk_ward on the plain sum h = L + V (no sk_half_sum correction) and
-// cos_l / sqrt(cos_l cos_v) as one inversesqrt. Near backscatter (L ~ -V, both grazing) the
-// plain sum's direction carries the float rounding of the inputs' lengths (docs/function-tests.md,
-// "Backscatter"), elsewhere the two agree to rounding. The product cos_l cos_v is floored at 1e-37
-// (it underflows to 0 for cosines below ~1e-19, then inversesqrt(0) = inf).
-// (Until the exact form dropped its normalize, this form took tan^2 = d (2 - d)/c^2 from
-// d = |H - N|^2/2 without a cross product; that became the slower one: 16.1 against 13.6 Ir/eval.)
+// Retired: sk_ward itself, kept under its name for the programs and scenes that select it. It
+// was sk_ward on the plain sum with cos_l / sqrt(cos_l cos_v) as one inversesqrt; since sk_ward
+// takes the plain sum too, that form is the slower one (10.8 against 10.7 Ir/eval on llvmpipe).
 float sk_ward_fast(vec3 N, vec3 L, vec3 V, float roughness) {
-  float cos_l = dot(N, L);
-  float cos_v = dot(N, V);
-  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 h = L + V;                                     // the plain sum
-  return sk_ward_lobe(N, h, dot(N, h), roughness, cos_l * inversesqrt(max(cos_l * cos_v, 1e-37)), 1.0);
+  return sk_ward(N, L, V, roughness);
 }
 
 float sk_ward_anisotropic(vec3 N, vec3 L, vec3 V, vec3 X, vec3 Y, float ax, float ay) {
   float cos_l = dot(N, L);
   float cos_v = dot(N, V);
   if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
-  vec3 h = sk_half_sum(L, V);                        // L + V, unnormalized: the exponent is a ratio
-  float hn = dot(N, h);
+  vec3 h = L + V;                                     // the plain sum (header); the exponent is a ratio
+  float hn = cos_l + cos_v;                           // N.h
   float c2 = hn * hn;
   if (!(c2 > 0.0)) return 0.0;                        // N.H -> 0: the limit 0
   float rx = max(ax, SK_MIN_ROUGHNESS);               // a = 0 is a Dirac delta

@@ -120,14 +120,44 @@ TEST(bench_discovery, finds_every_model_and_variant) {
   for (const auto& b : impls) names.push_back(b.fn.name);
   for (const char* want : {"sk_lambert", "sk_phong", "sk_blinn_phong", "sk_toon", "sk_schlick", "sk_schlick_pow",
                            "sk_oren_nayar", "sk_oren_nayar_paper", "sk_oren_nayar_qualitative",
-                           "sk_ashikhmin_shirley_diffuse", "sk_ashikhmin_shirley_specular", "sk_ward", "sk_ward_fast",
+                           "sk_ashikhmin_shirley_diffuse", "sk_ashikhmin_shirley_specular", "sk_ward",
                            "sk_ward_anisotropic", "sk_cook_torrance", "sk_fresnel_dielectric", "sk_phong_normalized",
                            "sk_blinn_phong_normalized", "sk_blinn_phong_normalized_approx", "sk_cook_torrance_walter",
                            "sk_ward_normalized"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   EXPECT_EQ(names.front(), "sk_lambert");
-  // Retired: the same function as sk_oren_nayar since both take the polynomial angles.
+  // Retired: the same function as sk_oren_nayar since both take the polynomial angles, and as
+  // sk_ward since both take the plain sum L + V.
   EXPECT_EQ(std::find(names.begin(), names.end(), "sk_oren_nayar_fast"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "sk_ward_fast"), names.end());
+}
+
+TEST(bench_guards, every_ablation_stands_beside_its_default_function) {
+  ModelBenchOptions o = tiny();
+  o.include_dirs.push_back(kSrc / kGuardsDir);
+  std::vector<Diagnostic> d;
+  std::vector<BenchImpl> ours = discover_shadekit(o, &d);
+  std::vector<BenchImpl> ablations = make_guard_impls(ours, o, &d);
+  for (const auto& x : d) ADD_FAILURE() << x.message;
+  std::vector<std::string> names;
+  for (const auto& t : ablations) {
+    names.push_back(t.fn.name);
+    EXPECT_EQ(t.family, "guard");
+    EXPECT_EQ(t.oracle, "reference of " + ablation_sibling(t.fn.name));
+    EXPECT_TRUE(static_cast<bool>(t.ref)) << t.fn.name;
+    EXPECT_GT(t.regular.count, 0) << t.fn.name;
+  }
+  for (const char* want : {"ablate_phong__accurate_lobe", "ablate_blinn_phong__half_sum", "ablate_ward__scaled_exp",
+                           "ablate_ward_anisotropic__scaled_exp", "ablate_cook_torrance__g_by_cases"})
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  // The helpers without "__" (ablate_plain_geometry, ablate_cook_torrance) are not ablations.
+  EXPECT_EQ(std::find(names.begin(), names.end(), "ablate_cook_torrance"), names.end());
+  EXPECT_EQ(ablation_sibling("ablate_ward_anisotropic__scaled_exp"), "sk_ward_anisotropic");
+  EXPECT_EQ(ablation_guard("ablate_ward_anisotropic__scaled_exp"), "scaled_exp");
+  EXPECT_EQ(ablation_sibling("ablate_cook_torrance"), "");
+  EXPECT_EQ(ablation_sibling("ablate___x"), "");
+  EXPECT_EQ(ablation_sibling("ablate_ward__"), "");
+  EXPECT_EQ(ablation_sibling("naive_ward"), "");
 }
 
 TEST(bench_naive, every_default_model_has_a_twin_with_its_tests_and_reference) {

@@ -429,7 +429,7 @@ TEST(scenePlan, FresnelPowFormReachesTheModels) {
 
 TEST(sceneCost, CallgrindCostIsDeterministic) {
   if (!callgrind_usable()) GTEST_SKIP() << "no callgrind here (valgrind missing or a sanitizer build)";
-  Scene sc = load_scene(scene_file("cg.toml", budget_scene("specular = \"ward\"", 1e-2, "0.3")));
+  Scene sc = load_scene(scene_file("cg.toml", budget_scene("diffuse = \"oren_nayar\"", 10.0, "0.3")));
   std::vector<std::vector<FormChoice>> runs;
   for (int i = 0; i < 2; ++i) {
     FiguresCache cache;  // empty: everything measured again
@@ -450,14 +450,15 @@ TEST(sceneCost, CallgrindCostIsDeterministic) {
   }
   ASSERT_EQ(runs[0][0].candidates.size(), 2u);
   // Measured: two runs agree to 0.05 % at 32x32 (a few dozen instructions of 10^5 per draw);
-  // the formulations differ by 1.3 % (sk_ward_fast saves the cross product, takes |H - N|^2),
-  // 25 times that, so the pick cannot flip.
+  // the formulations (sk_oren_nayar and its qualitative form, which skips C3 and the sign test
+  // of gamma) differ by 2.3 % (50.9 against 49.8 Ir/eval), 46 times that, so the pick cannot flip.
   for (std::size_t i = 0; i < 2; ++i) {
     double a = runs[0][0].candidates[i].fig.ir, b = runs[1][0].candidates[i].fig.ir;
     EXPECT_GT(a, 1.0);
     EXPECT_NEAR(a, b, 1e-3 * a) << runs[0][0].candidates[i].function;
   }
   double gap = std::fabs(runs[0][0].candidates[0].fig.ir - runs[0][0].candidates[1].fig.ir);
+  std::cout << "Ir " << runs[0][0].candidates[0].fig.ir << " / " << runs[0][0].candidates[1].fig.ir << "\n";
   EXPECT_GT(gap, 0.005 * runs[0][0].candidates[0].fig.ir);
   EXPECT_EQ(runs[0][0].pick, runs[1][0].pick);
 }

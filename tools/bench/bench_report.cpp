@@ -27,7 +27,9 @@ std::string fs_stem(const std::string& module) {
   std::size_t b = slash == std::string::npos ? 0 : slash + 1;
   return module.substr(b, dot == std::string::npos || dot < b ? std::string::npos : dot - b);
 }
-bool is_peer(const ImplResult& x) { return x.impl->family != "shadekit" && x.impl->family != "naive"; }
+bool is_peer(const ImplResult& x) {
+  return x.impl->family != "shadekit" && x.impl->family != "naive" && x.impl->family != "guard";
+}
 std::string wc(const ErrorStats& e, bool p99) { return e.wc_cases ? g3(p99 ? e.wc_p99_rel : e.wc_max_rel) : "n/a"; }
 
 std::string method(const BenchReport& r) {
@@ -110,6 +112,7 @@ std::string report_markdown(const BenchReport& r, bool readme) {
       }
   }
   s += naive_markdown(m, 1.10);
+  s += guards_markdown(m);
   if (r.uber && !r.uber->empty()) {
     s += fmt::format("\n## Uber-program against specialized programs\n\n"
                      "glsl/programs/uber: a unit sphere (identity transforms, directional light, depth test) "
@@ -188,7 +191,7 @@ std::string report_csv(const BenchReport& r) {
     }
     const bool ours = !x.impl->ours_name.empty();
     s += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},{},{},{},{},{},{},{},{},{},{},\n",
-                     x.impl->family == "shadekit" ? "model" : (x.impl->family == "naive" ? "naive" : "peer"), x.impl->label, x.target.name(), x.net_ns.median,
+                     x.impl->family == "shadekit" ? "model" : (is_peer(x) ? "peer" : x.impl->family), x.impl->label, x.target.name(), x.net_ns.median,
                      x.net_ns.min, x.net_ns.max, x.ratio, x.err.max_rel, x.err.p99_rel,
                      opt(x.err.has_E, std::max(x.err.max_E, x.hard.has_E ? x.hard.max_E : 0.0)), opt(x.err.has_E, x.err.p99_E),
                      opt(x.err.wc_cases > 0, x.err.wc_max_rel), opt(x.err.wc_cases > 0, x.err.wc_p99_rel),

@@ -63,7 +63,7 @@ bool generate_stage(const std::string& display, Stage stage, const std::string& 
 const std::vector<std::pair<std::string, std::string>>& variant_oracles() {
   static const std::vector<std::pair<std::string, std::string>> t = {
       {"sk_schlick_pow", "sk_schlick"},
-      {"sk_ward_fast", "sk_ward"},
+      // (sk_ward_fast and sk_oren_nayar_fast are retired: their exact forms themselves)
   };
   return t;
 }

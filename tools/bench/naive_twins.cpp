@@ -12,29 +12,44 @@ std::string twin_sibling(const std::string& naive_name) {
   return naive_name.rfind(prefix, 0) == 0 ? "sk_" + naive_name.substr(prefix.size()) : std::string();
 }
 
-std::vector<BenchImpl> make_naive_impls(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
-                                        std::vector<Diagnostic>* diags) {
+std::string ablation_sibling(const std::string& name) {
+  const std::string prefix = "ablate_";
+  const std::size_t sep = name.find("__");
+  if (name.rfind(prefix, 0) != 0 || sep == std::string::npos || sep <= prefix.size() || sep + 2 >= name.size()) return {};
+  return "sk_" + name.substr(prefix.size(), sep - prefix.size());
+}
+
+std::string ablation_guard(const std::string& name) {
+  return ablation_sibling(name).empty() ? std::string() : name.substr(name.find("__") + 2);
+}
+
+namespace {
+
+// Every function of `module` that `sibling_of` maps to a benched shadekit function, as that
+// function's BenchImpl (its tests, reference, pole flag and floors) under the new family.
+std::vector<BenchImpl> make_siblings(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
+                                     std::vector<Diagnostic>* diags, const std::string& module, const char* dir,
+                                     const std::string& family, std::string (*sibling_of)(const std::string&)) {
   std::vector<BenchImpl> out;
-  const std::string module = "sk_naive/twins.glsl";
   std::vector<Diagnostic> sd;
   std::vector<FunctionSig> sigs = read_signatures(module, o.include_dirs, &sd);
   if (sigs.empty()) {
     diags->insert(diags->end(), sd.begin(), sd.end());
-    diags->push_back({module, 0, 0, Severity::Warning, "no naive twins found (is " + std::string(kNaiveDir) +
+    diags->push_back({module, 0, 0, Severity::Warning, "no " + family + " functions found (is " + std::string(dir) +
                       " on the include path?)", "bench"});
     return out;
   }
   for (const FunctionSig& fn : sigs) {
-    const std::string sibling = twin_sibling(fn.name);
+    const std::string sibling = sibling_of(fn.name);
     if (sibling.empty()) continue;
     auto it = std::find_if(ours.begin(), ours.end(),
                            [&](const BenchImpl& b) { return b.family == "shadekit" && b.fn.name == sibling; });
     if (it == ours.end()) {
-      diags->push_back({module, 0, 0, Severity::Warning, fn.name + ": no benched " + sibling + " to be the twin of", "bench"});
+      diags->push_back({module, 0, 0, Severity::Warning, fn.name + ": no benched " + sibling + " to stand beside", "bench"});
       continue;
     }
-    BenchImpl b = *it;  // the sibling's tests, reference, pole flag and floors
-    b.family = "naive";
+    BenchImpl b = *it;
+    b.family = family;
     b.label = fn.name;
     b.module = module;
     b.fn = fn;
@@ -43,6 +58,18 @@ std::vector<BenchImpl> make_naive_impls(const std::vector<BenchImpl>& ours, cons
     out.push_back(std::move(b));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<BenchImpl> make_naive_impls(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
+                                        std::vector<Diagnostic>* diags) {
+  return make_siblings(ours, o, diags, "sk_naive/twins.glsl", kNaiveDir, "naive", twin_sibling);
+}
+
+std::vector<BenchImpl> make_guard_impls(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
+                                        std::vector<Diagnostic>* diags) {
+  return make_siblings(ours, o, diags, "sk_guards/ablations.glsl", kGuardsDir, "guard", ablation_sibling);
 }
 
 namespace {
@@ -98,6 +125,33 @@ std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
                      have_ir ? ratio(o->ir_per_eval, t.ir_per_eval) : "-", g3(max_e(*o)), g3(max_e(t)),
                      o->err.wc_cases ? g3(o->err.wc_max_rel) : "n/a", t.err.wc_cases ? g3(t.err.wc_max_rel) : "n/a",
                      bad_o, bad_t, goal);
+  }
+  return s;
+}
+
+std::string guards_markdown(const ModelBenchRun& run) {
+  std::string s;
+  for (const auto& t : run.rows) {
+    if (t.impl->family != "guard" || !t.ok) continue;
+    const std::string sibling = ablation_sibling(t.impl->fn.name);
+    const ImplResult* o = nullptr;
+    for (const auto& x : run.rows)
+      if (x.ok && x.impl->family == "shadekit" && x.impl->fn.name == sibling && x.target.name() == t.target.name()) o = &x;
+    if (!o) continue;
+    if (s.empty())
+      s = "\n## What each guard costs\n\n"
+          "Each default function beside itself with one guard or accurate form taken out (tests/bench/guards/sk_guards/"
+          "ablations.glsl; never shipped), same inputs, same reference. cost: ours minus the ablation (callgrind Ir/eval "
+          "where measured, ns/eval always). What each guard buys beyond these errors (the function tests that fail "
+          "without it): tests/bench/guards/ledger.py.\n\n"
+          "| function | guard taken out | target | ns/eval ours / without | Ir/eval ours / without | Ir the guard costs | "
+          "max E ours / without | hard NaN+Inf+neg ours / without |\n|---|---|---|---|---|---|---|---|\n";
+    const bool have_ir = o->ir_per_eval >= 0 && t.ir_per_eval >= 0;
+    s += fmt::format("| {} | {} | {} | {:.3f} / {:.3f} | {} | {} | {} / {} | {} / {} |\n", sibling,
+                     ablation_guard(t.impl->fn.name), t.target.name(), o->net_ns.median, t.net_ns.median,
+                     have_ir ? fmt::format("{:.1f} / {:.1f}", o->ir_per_eval, t.ir_per_eval) : "- / -",
+                     have_ir ? fmt::format("{:+.1f}", o->ir_per_eval - t.ir_per_eval) : "-", g3(max_e(*o)), g3(max_e(t)),
+                     o->hard.nan + o->hard.inf + o->hard.neg, t.hard.nan + t.hard.inf + t.hard.neg);
   }
   return s;
 }

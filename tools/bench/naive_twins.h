@@ -25,4 +25,19 @@ std::string twin_sibling(const std::string& naive_name);
 // The markdown section comparing every default function with its twin: cost ratios and errors.
 std::string naive_markdown(const ModelBenchRun& run, double cost_goal);
 
+// The guard ledger's ablations (tests/bench/guards/sk_guards/ablations.glsl, `bench models
+// --guards`): ablate_X__G is sk_X with the one guard G taken out, benched with sk_X's inputs,
+// tests and reference (family "guard"), so that the bench gives what G costs;
+// tests/bench/guards/ledger.py runs sk_X's function tests on it for what G buys.
+inline const char* kGuardsDir = "tests/bench/guards";
+std::vector<BenchImpl> make_guard_impls(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
+                                        std::vector<Diagnostic>* diags);
+
+// "sk_ward" and "half_sum" for "ablate_ward__half_sum"; "" for a name that is not an ablation's.
+std::string ablation_sibling(const std::string& name);
+std::string ablation_guard(const std::string& name);
+
+// The markdown section of what each guard costs: Ir and ns per evaluation with and without it.
+std::string guards_markdown(const ModelBenchRun& run);
+
 }  // namespace sk

@@ -31,7 +31,7 @@ struct ModelsArgs {
   std::vector<std::string> targets, only, callgrind_functions;
   std::string backend = "osmesa", format = "text", out, peer_cache = "build/.cache/peers", callgrind_child;
   int device = -1, size = 1024, frames = 10, warmup = 2, evals = 8, callgrind_size = 64;
-  bool callgrind = false, no_peers = false, no_uber = false, no_naive = false;
+  bool callgrind = false, no_peers = false, no_uber = false, no_naive = false, guards = false;
 };
 
 // Whether an ES 3 context can be made here (probed in a child: never disturbs this process).
@@ -97,10 +97,15 @@ int run_models(const ModelsArgs& a) {
     peers.status = "not benchmarked (--no-peers)";
   }
   if (!a.no_naive) o.include_dirs.push_back(kNaiveDir);
+  if (a.guards) o.include_dirs.push_back(kGuardsDir);
   std::vector<BenchImpl> impls = discover_shadekit(o, &diags);
   if (!a.no_naive) {
     std::vector<BenchImpl> n = make_naive_impls(impls, o, &diags);
     impls.insert(impls.end(), std::make_move_iterator(n.begin()), std::make_move_iterator(n.end()));
+  }
+  if (a.guards) {
+    std::vector<BenchImpl> g = make_guard_impls(impls, o, &diags);
+    impls.insert(impls.end(), std::make_move_iterator(g.begin()), std::make_move_iterator(g.end()));
   }
   if (peers.available) {
     std::vector<BenchImpl> p = make_peer_impls(peers, o, &diags);
@@ -123,10 +128,11 @@ int run_models(const ModelsArgs& a) {
       std::cerr << "bench: built without valgrind/callgrind.h: --callgrind skipped\n";
     } else {
       std::vector<std::string> fns = a.callgrind_functions;
-      if (fns.empty()) {  // the fast variants, and every default function with a naive twin and the twin
-        fns = {"sk_lambert", "sk_ward_fast"};
+      if (fns.empty()) {  // Lambert, and every default function with a naive twin (or ablations) and those
+        fns = {"sk_lambert"};
         for (const auto& b : chosen) {
           if (b.family == "naive") fns.insert(fns.end(), {b.fn.name, twin_sibling(b.fn.name)});
+          if (b.family == "guard") fns.insert(fns.end(), {b.fn.name, ablation_sibling(b.fn.name)});
           // the peers of the models whose goal is the fastest peer's cost (Lambert, Phong, Blinn-Phong)
           if ((b.family == "stackgl" || b.family == "lygia") &&
               (b.ours_name == "sk_lambert" || b.ours_name == "sk_phong" || b.ours_name == "sk_blinn_phong"))
@@ -148,6 +154,7 @@ int run_models(const ModelsArgs& a) {
                                          "--backend", a.backend, "--device", std::to_string(a.device), "--peer-cache", a.peer_cache};
         if (a.no_peers || (row.impl->family != "stackgl" && row.impl->family != "lygia")) args.push_back("--no-peers");
         if (row.impl->family != "naive") args.push_back("--no-naive");
+        if (row.impl->family == "guard") args.push_back("--guards");
         double ir_fn = 0, ir_empty = 0;
         std::string err;
         std::string stem = (dir / row.impl->fn.name).string();
@@ -185,6 +192,7 @@ int run_models(const ModelsArgs& a) {
   if (a.no_peers) r.command += " --no-peers";
   if (a.no_uber) r.command += " --no-uber";
   if (a.no_naive) r.command += " --no-naive";
+  if (a.guards) r.command += " --guards";
   if (!a.out.empty()) r.command += " --out " + a.out;
   std::time_t now = std::time(nullptr);
   char buf[64];
@@ -246,6 +254,7 @@ void add_bench(CLI::App& app, Common&, int* exit_code) {
   md->add_flag("--no-peers", ma->no_peers, "Benchmark shadekit only");
   md->add_flag("--no-uber", ma->no_uber, "Skip the uber vs specialized table");
   md->add_flag("--no-naive", ma->no_naive, "Skip the naive twins (tests/bench/naive)");
+  md->add_flag("--guards", ma->guards, "Also bench the guard ledger's ablations (tests/bench/guards): each default function without one guard");
   md->add_option("--peer-cache", ma->peer_cache, "npm --prefix for the peers (git-ignored)")->capture_default_str();
   md->add_option("--callgrind-child", ma->callgrind_child, "internal")->group("");
   md->callback([ma, exit_code] { *exit_code = run_models(*ma); });

@@ -51,8 +51,8 @@ const std::vector<FormFamily>& form_families() {
        // (sk_oren_nayar_fast is sk_oren_nayar itself since both take the polynomial angles)
        {{"exact", "sk_oren_nayar"}, {"qualitative", "sk_oren_nayar_qualitative"}},
        "roughness", "oren_nayar.glsl", {"oren_nayar"}},
-      {"ward", "SK_WARD_FORM", "sk_ward", {{"exact", "sk_ward"}, {"fast", "sk_ward_fast"}}, "roughness", "ward.glsl",
-       {"ward"}},
+      // (sk_ward_fast is sk_ward itself since both take the plain sum L + V)
+      {"ward", "SK_WARD_FORM", "sk_ward", {{"exact", "sk_ward"}}, "roughness", "ward.glsl", {"ward"}},
       // The Fresnel factor of the specular models that call SK_FRESNEL_FN (fresnel.glsl); its
       // relative error carries over to theirs to first order (F multiplies the lobe).
       {"fresnel", "SK_FRESNEL_FORM", "sk_schlick", {{"exact", "sk_schlick"}, {"pow", "sk_schlick_pow"}}, "F0",

@@ -12,7 +12,7 @@
 // (Ashikhmin-Shirley), sk_F0 (Fresnel F0; < 0 means "use M_s" as the notes do).
 // Formulations (docs/scenes.md): SK_OREN_NAYAR_FORM = SK_FORM_EXACT (sk_oren_nayar) |
 // SK_FORM_FAST (sk_oren_nayar_fast) | SK_FORM_QUALITATIVE | SK_FORM_PAPER; SK_WARD_FORM =
-// SK_FORM_EXACT (sk_ward) | SK_FORM_FAST (sk_ward_fast); SK_FRESNEL_FORM = SK_FORM_EXACT
+// SK_FORM_EXACT (sk_ward) | SK_FORM_FAST (sk_ward_fast, retired: sk_ward); SK_FRESNEL_FORM = SK_FORM_EXACT
 // (sk_schlick, (1 - x)^5 by multiplication) | SK_FORM_POW (sk_schlick_pow). Baked parameters: -D
 // SK_CONST_ROUGHNESS=0.3 (SK_CONST_F0, SK_CONST_NU, SK_CONST_NV) make the parameter a
 // constant instead of a uniform.
