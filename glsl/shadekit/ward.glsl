@@ -26,7 +26,9 @@
 //   Ashikhmin-Shirley need near backscatter buys them nothing the tests resolve (every Ward test
 //   passes without it, max E 7.53 -> 8.65 isotropic, 6.61 -> 7.06 anisotropic, on the
 //   grazing metamorphic set and a frame sweep) at 2.0-2.2 of their 12.6-12.8 Ir/eval on llvmpipe: the guard
-//   ledger, docs/bench/guards.
+//   ledger, docs/bench/guards. sk_ward_anisotropic's bench max E goes 6.59 -> 8.52 on llvmpipe and
+//   5.78 -> 9.19 on the NVIDIA H100 (small r: 1/r^2 amplifies the inputs' length error in the
+//   exponent, and its wc max rel 7e-5 -> 4e-4 with it), still within E <= 16.
 #ifndef SK_WARD_GLSL
 #define SK_WARD_GLSL
 
