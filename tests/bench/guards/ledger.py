@@ -97,6 +97,25 @@ def fmt_e(v):
     return f"{v:.3g}"
 
 
+def failure(r):
+    """What made a test fail, in one line: its first line, failing properties, NaN / Inf / negatives."""
+    lines = [l.strip() for l in (r.get("message") or "").splitlines() if l.strip()]
+    parts = lines[:1]
+    for l in lines[1:]:
+        m = re.match(r"([a-z_]+): (\d+) value\(s\) over the bound", l)
+        if m and int(m.group(2)) > 0:
+            ratio = re.search(r"/ bound ([0-9.e+-]+)", l)
+            parts.append(f"{m.group(1)} {m.group(2)} over its bound" + (f" (max {ratio.group(1)}x)" if ratio else ""))
+    bad = [f"{r[k]} {k}" for k in ("nan", "inf", "negative") if r.get(k)]
+    if bad:
+        parts.append(", ".join(bad))
+    return "; ".join(parts).replace("|", "/")
+
+
+def fmt_ir(v):
+    return "-" if v is None else f"{v:.1f}"
+
+
 def bench_rows(path_or_json):
     rows = {}
     for r in path_or_json.get("models", []):
@@ -114,6 +133,8 @@ def main():
     ap.add_argument("--bench-json", help="an earlier `bench models --guards --callgrind --format json` instead of running it")
     ap.add_argument("--gpu-json", help="`bench models --guards --format json` made on a GPU (ns/eval columns)")
     ap.add_argument("--gpu-name", default="GPU", help="the card of --gpu-json, for the column titles")
+    ap.add_argument("--gpu-command", default="shadekit bench models --guards --format json",
+                    help="the command that made --gpu-json, for the page")
     ap.add_argument("--only", action="append", default=[], help="only these models (sk_ward, ...)")
     a = ap.parse_args()
     shadekit = str(pathlib.Path(a.shadekit).resolve())
@@ -148,6 +169,9 @@ def main():
             print(f"ledger: bench failed (exit {p.returncode})", file=sys.stderr)
             return 1
         bench = json.loads(p.stdout)
+        if a.out:  # beside the page: a later run can take it as --bench-json
+            (pathlib.Path(a.out).parent / "llvmpipe.json").parent.mkdir(parents=True, exist_ok=True)
+            (pathlib.Path(a.out).parent / "llvmpipe.json").write_text(p.stdout)
     rows = bench_rows(bench)
     gpu = bench_rows(json.loads(pathlib.Path(a.gpu_json).read_text())) if a.gpu_json else {}
     gpu_renderer = json.loads(pathlib.Path(a.gpu_json).read_text()).get("renderer", "") if a.gpu_json else ""
@@ -197,11 +221,13 @@ def main():
 
     out = ["# The guard ledger: what each guard costs and what it buys", ""]
     out.append(f"- command: `tests/bench/guards/ledger.py --target {a.target} --size {a.size}"
-               + (f" --gpu-json {a.gpu_json} --gpu-name '{a.gpu_name}'" if a.gpu_json else "")
+               + (f" --bench-json {a.bench_json}" if a.bench_json else "")
+               + (f" --gpu-json {a.gpu_json} --gpu-name '{a.gpu_name}' --gpu-command '...'" if a.gpu_json else "")
                + (f" --out {a.out}`" if a.out else "`"))
-    out.append(f"- cost on llvmpipe: `shadekit {' '.join(bench_cmd[1:])}`; renderer: {bench.get('renderer', '?')}")
+    made = f"`shadekit {' '.join(bench_cmd[1:])}`" + (f" (an earlier run's output: {a.bench_json})" if a.bench_json else "")
+    out.append(f"- cost on llvmpipe: {made}; renderer: {bench.get('renderer', '?')}")
     if a.gpu_json:
-        out.append(f"- cost on the {a.gpu_name}: {a.gpu_json} (`shadekit bench models --guards --format json`); "
+        out.append(f"- cost on the {a.gpu_name}: {a.gpu_json}, made by `{a.gpu_command}`; "
                    f"renderer: {gpu_renderer}")
     out.append(f"- buys: the function tests of tests/functions that name the model, target {a.target}, run on the "
                "ablation with the model's double reference as oracle (`oracle = \"glsl:sk_<model>\"`)")
@@ -214,7 +240,10 @@ def main():
                "function tests that the ablation fails (of those run), with the worst E among them (E: the error in "
                "units of what input rounding alone forces; the tests' goal is E <= 16, docs/function-tests.md). "
                "The naive twin (tests/bench/naive) takes every guard out at once; the issue's goal is at most "
-               "1.10x its Ir.")
+               "1.10x its Ir. Two programs that differ by one guard are not laid out alike by the compiler: "
+               "the Ir differences carry a few tenths of code-generation noise (sk_cook_torrance's G by cases "
+               "measured 1.1 in place of the 1.6 here), and ns/eval on the GPU differ by about 0.01 from run to "
+               "run (a row faster with the guard than without is that noise).")
     out.append("")
     gpu_col = f" | {a.gpu_name} ns/eval ours / without" if a.gpu_json else ""
     out.append("| function | guard taken out | Ir/eval ours / without | Ir the guard costs | tests failed without it | "
@@ -226,8 +255,9 @@ def main():
         worst = ""
         if fails:
             w = max(fails, key=lambda r: (r.get("max_E") if isinstance(r.get("max_E"), (int, float)) else 1e300))
-            worst = f" (worst: {w['test']}, E {fmt_e(w.get('max_E'))})"
-        row = (f"| {s} | {g} | {fmt_e(io)} / {fmt_e(ia)} | "
+            e = w.get("max_E") if w.get("max_E") is not None or not w.get("nan") else "inf"
+            worst = f" (worst: {w['test']}, E {fmt_e(e)}: {failure(w)})"
+        row = (f"| {s} | {g} | {fmt_ir(io)} / {fmt_ir(ia)} | "
                f"{(f'{io - ia:+.1f}' if io is not None and ia is not None else '-')} | "
                f"{len(fails)} of {len(res)}{worst} | {fmt_e(max_e(base.get(s, [])))} / {fmt_e(max_e(res))}")
         if a.gpu_json:
