@@ -15,27 +15,32 @@
 #include "geometry.glsl"
 
 // k max(0, R.V)^s for k >= 0 (the lobe of sk_phong scaled, in one exp2: sk_scaled_pow_x_1m).
+// The gates are selects, not early returns (here and in sk_phong_g): every lane computes the
+// lobe, which is finite for any x and d (sk_log2_x_1m floors both), and the select drops it. Same
+// values; on the GPU the branch-free form is the faster: sk_phong 0.0375 -> 0.0305 ns/eval,
+// sk_phong_normalized 0.0510 -> 0.0469 (NVIDIA H200, driver 580.178.04, `shadekit bench models
+// --backend egl --device 0 --size 1024 --frames 20 --warmup 10 --evals 64`, two runs each within
+// 0.0001), llvmpipe 14.5 -> 14.4 and 16.8 -> 16.7 Ir/eval. (Blinn-Phong measured the other way,
+// 0.042 -> 0.059 ns/eval with selects, and keeps its returns.)
 float sk_phong_scaled(vec3 N, vec3 L, vec3 V, float shininess, float k) {
   float nl = dot(N, L);
-  if (!(nl > 0.0)) return 0.0;  // light below the horizon
   vec3 R = 2.0 * nl * N - L;     // reflect(-L, N)
   float x = dot(R, V);
-  if (!(x > 0.0)) return 0.0;    // outside the lobe (pow rule: also at s = 0)
   vec3 e = R - V;
   float d = 0.5 * dot(e, e);     // 1 - R.V for unit R, V, computed without cancellation
-  return sk_scaled_pow_x_1m(k, x, d, max(shininess, 0.0));  // from d near the peak, else x
+  float v = sk_scaled_pow_x_1m(k, x, d, max(shininess, 0.0));  // from d near the peak, else x
+  return nl > 0.0 && x > 0.0 ? v : 0.0;  // light below the horizon; outside the lobe (also s = 0)
 }
 
 // The same with k = 1, where the lobe cannot flush to 0 before the value does: a plain exp2.
 // Written out rather than through sk_phong_scaled or a shared lobe helper: measured on llvmpipe,
 // the helper (bool with out x, d) costs 0.3-1.8 Ir/eval more (14.8-16.3 against 14.5).
 float sk_phong_g(sk_geometry g, float shininess) {
-  if (!(g.nl > 0.0)) return 0.0;    // light below the horizon
   vec3 R = 2.0 * g.nl * g.N - g.L;  // reflect(-L, N)
   float x = dot(R, g.V);
-  if (!(x > 0.0)) return 0.0;       // outside the lobe (pow rule: also at s = 0)
   vec3 e = R - g.V;                 // 1 - R.V = |R - V|^2 / 2 below, without cancellation
-  return exp2(max(shininess, 0.0) * sk_log2_x_1m(x, 0.5 * dot(e, e)));
+  float v = exp2(max(shininess, 0.0) * sk_log2_x_1m(x, 0.5 * dot(e, e)));
+  return g.nl > 0.0 && x > 0.0 ? v : 0.0;
 }
 
 float sk_phong(vec3 N, vec3 L, vec3 V, float shininess) {
