@@ -37,12 +37,10 @@ float sk_cook_torrance_g_over_nv(float cos_h, float cos_l, float cos_v, float h_
 float sk_cook_torrance_g(sk_geometry g, float roughness, float F0) {
   float cos_l = g.nl;
   float cos_v = g.nv;
-  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;  // light or viewer below the horizon
   // h = L + V of the unit vectors, not normalized: H = h / |h| enters only through ratios
   float len = g.h_len;
-  float hn = g.hn;                                    // = N.L + N.V > 0 here
+  float hn = g.hn;                                    // = N.L + N.V > 0 past the gates
   float hn2 = hn * hn;
-  if (!(hn2 > 0.0)) return 0.0;                       // |h| ~ 0 (L = -V, grazing): R's limit 0
   float c = min(hn / len, 1.0);                       // N.H
   float h_dot_v = 0.5 * len;                          // = H.V = H.L, symmetric in L and V
   float r = max(roughness, SK_MIN_ROUGHNESS);         // r = 0 is a Dirac delta
@@ -54,7 +52,12 @@ float sk_cook_torrance_g(sk_geometry g, float roughness, float F0) {
   // R = exp(e) / (r^2 (N.H)^4) as one scaled exp (common.glsl): exp(e) alone flushes to 0
   // (r ~ 0.01, off the peak) where the value may still be a normal float.
   //   before: e > -87 ? k exp(e) / (r^2 c^4) : exp2(e / ln 2 + log2(k) - log2(r^2) - 2 log2(c^2))
-  return sk_scaled_exp(e, k / (r2 * c2 * c2));  // 1 exp, 1 div
+  float v = sk_scaled_exp(e, k / (r2 * c2 * c2));  // 1 exp, 1 div
+  // The gates as one select, not early returns: the lanes that fail them computed garbage (0/0
+  // where hn2 = 0) that the select drops. Same values; NVIDIA H100: 0.1029 -> 0.0956 ns/eval
+  // (-7 %), llvmpipe: 26.2 -> 26.5 Ir/eval (+1 %; the N.L, N.V gates as returns: 26.4).
+  return cos_l > 0.0 && cos_v > 0.0 && hn2 > 0.0 ? v : 0.0;  // below a horizon; |h| ~ 0 (L = -V,
+                                                             // grazing): R's limit 0
 }
 
 float sk_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0) {

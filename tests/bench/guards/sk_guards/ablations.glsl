@@ -27,11 +27,10 @@ sk_geometry ablate_plain_geometry(vec3 N, vec3 L, vec3 V) {
 // log2(1 - d) series.
 float ablate_phong__accurate_lobe(vec3 N, vec3 L, vec3 V, float shininess) {
   float nl = dot(N, L);
-  if (!(nl > 0.0)) return 0.0;
   vec3 R = 2.0 * nl * N - L;
   float x = dot(R, V);
-  if (!(x > 0.0)) return 0.0;
-  return exp2(max(shininess, 0.0) * log2(x));  // removed: sk_log2_x_1m(x, |R - V|^2 / 2)
+  float v = exp2(max(shininess, 0.0) * log2(max(x, 1.17549435e-38)));  // removed: sk_log2_x_1m(x, |R - V|^2 / 2)
+  return nl > 0.0 && x > 0.0 ? v : 0.0;
 }
 
 // --- Blinn-Phong ---------------------------------------------------------------------------
@@ -107,11 +106,9 @@ float ablate_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0, in
   sk_geometry g = sk_make_geometry(N, L, V);
   float cos_l = g.nl;
   float cos_v = g.nv;
-  if (!(cos_l > 0.0) || !(cos_v > 0.0)) return 0.0;
   float len = g.h_len;
   float hn = g.hn;
   float hn2 = hn * hn;
-  if (!(hn2 > 0.0)) return 0.0;
   float c = min(hn / len, 1.0);
   float h_dot_v = 0.5 * len;
   float r = max(roughness, SK_MIN_ROUGHNESS);
@@ -123,7 +120,8 @@ float ablate_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0, in
                        : sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
   float F = which == 3 ? F0 + (1.0 - F0) * sk_pow5(1.0 - h_dot_v) : SK_FRESNEL_FN(h_dot_v, F0);
   float k = F * G;
-  return which == 1 ? k / (r2 * c2 * c2) * exp(e) : sk_scaled_exp(e, k / (r2 * c2 * c2));
+  float v = which == 1 ? k / (r2 * c2 * c2) * exp(e) : sk_scaled_exp(e, k / (r2 * c2 * c2));
+  return cos_l > 0.0 && cos_v > 0.0 && hn2 > 0.0 ? v : 0.0;
 }
 
 // removed: sk_scaled_exp (k exp(e) as one product)
