@@ -33,7 +33,7 @@ inline const char* kGuardsDir = "tests/bench/guards";
 std::vector<BenchImpl> make_guard_impls(const std::vector<BenchImpl>& ours, const ModelBenchOptions& o,
                                         std::vector<Diagnostic>* diags);
 
-// "sk_ward" and "half_sum" for "ablate_ward__half_sum"; "" for a name that is not an ablation's.
+// "sk_ward" and "scaled_exp" for "ablate_ward__scaled_exp"; "" for a name that is not an ablation's.
 std::string ablation_sibling(const std::string& name);
 std::string ablation_guard(const std::string& name);
 
