@@ -10,9 +10,8 @@
 //   sk_cook_torrance(N, L, V, roughness, F0): N, L, V unit; r in [0, 1]; F0 in [0, 1].
 // Hard cases (as the reference, tools/reference/cook_torrance.h):
 // - N.L <= 0 or N.V <= 0 -> 0; for N.L > 0, max(0,N.L)/(N.L) = 1 cancels exactly.
-// - G/(N.V) by cases, never 0/0: G = 2(N.H)(N.V)/(H.V) -> 2(N.H)/(H.V); G = 2(N.H)(N.L)/(H.V)
-//   -> 2(N.H)/(H.V) (N.L/N.V) with N.L < N.V; G = 1 -> 1/(N.V) with N.V >= (H.V)/(2 N.H).
-//   H.V and N.V are floored at SK_MIN_DENOMINATOR (the pole at L -> -V, both grazing).
+// - G/(N.V) = min(1, 2(N.H) min(N.V, N.L)/(H.V)) / (N.V), past the gates N.L > 0, N.V > 0 and
+//   |h| > 0 (so H.V > 0); the lanes that fail a gate are dropped by the final select.
 // - r below SK_MIN_ROUGHNESS = 1e-3 (r = 0 included) is raised to it.
 // - tan^2 = |N x H|^2/(N.H)^2 (relative accuracy near H = N, where 1/r^2 = 1e6 amplifies
 //   errors); N.H -> 0 or exp underflowing to 0 -> the limit 0 (no 0/0 with (N.H)^4 = 0).
@@ -24,14 +23,14 @@
 #include "fresnel.glsl"
 #include "geometry.glsl"
 
-// G/(N.V) for N.L > 0, N.V > 0 (the reference's cook_torrance_g_over_nv).
+// G/(N.V) for N.L > 0, N.V > 0, H.V > 0 (the reference's cook_torrance_g_over_nv): the two
+// masking terms share 2 (N.H)/(H.V), so
+//   G/(N.V) = min(1, 2 (N.H) min(N.V, N.L) / (H.V)) / (N.V)          // 2 div, 2 min, 2 mul
+// Written by cases before (G = g_v with N.V cancelling exactly, G = g_l, G = 1): the same
+// tests pass with the same E either way, and the cases cost 1.0 Ir/eval on llvmpipe and 0.0956
+// against 0.0815 ns/eval on an NVIDIA H100 (the guard ledger, docs/bench/guards).
 float sk_cook_torrance_g_over_nv(float cos_h, float cos_l, float cos_v, float h_dot_v) {
-  float masking = 2.0 * cos_h / max(h_dot_v, SK_MIN_DENOMINATOR);  // G_v / (N.V)
-  float g_v = masking * cos_v;
-  float g_l = masking * cos_l;
-  if (g_v <= g_l && g_v <= 1.0) return masking;          // G = g_v: N.V cancels exactly
-  if (g_l <= 1.0) return masking * (cos_l / cos_v);      // G = g_l < g_v: N.L/N.V < 1
-  return 1.0 / max(cos_v, SK_MIN_DENOMINATOR);           // G = 1
+  return min(1.0, 2.0 * cos_h * min(cos_v, cos_l) / h_dot_v) / cos_v;
 }
 
 float sk_cook_torrance_g(sk_geometry g, float roughness, float F0) {

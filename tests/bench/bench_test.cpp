@@ -148,7 +148,7 @@ TEST(bench_guards, every_ablation_stands_beside_its_default_function) {
     EXPECT_GT(t.regular.count, 0) << t.fn.name;
   }
   for (const char* want : {"ablate_phong__accurate_lobe", "ablate_blinn_phong__half_sum", "ablate_ward__scaled_exp",
-                           "ablate_ward_anisotropic__scaled_exp", "ablate_cook_torrance__g_by_cases"})
+                           "ablate_ward_anisotropic__scaled_exp", "ablate_cook_torrance__fresnel_clamps"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   // The helpers without "__" (ablate_plain_geometry, ablate_cook_torrance) are not ablations.
   EXPECT_EQ(std::find(names.begin(), names.end(), "ablate_cook_torrance"), names.end());

@@ -241,9 +241,9 @@ def main():
                "units of what input rounding alone forces; the tests' goal is E <= 16, docs/function-tests.md). "
                "The naive twin (tests/bench/naive) takes every guard out at once; the issue's goal is at most "
                "1.10x its Ir. Two programs that differ by one guard are not laid out alike by the compiler: "
-               "the Ir differences carry a few tenths of code-generation noise (sk_cook_torrance's G by cases "
-               "measured 1.1 in place of the 1.6 here), and ns/eval on the GPU differ by about 0.01 from run to "
-               "run (a row faster with the guard than without is that noise).")
+               "the Ir differences carry a few tenths to a few Ir of code-generation noise (sk_cook_torrance's G by "
+               "cases measured 1.0 here and 3.3 once taken out of the shipped function), and ns/eval on the GPU "
+               "differ by about 0.01 from run to run (a row faster with the guard than without is that noise).")
     out.append("")
     gpu_col = f" | {a.gpu_name} ns/eval ours / without" if a.gpu_json else ""
     out.append("| function | guard taken out | Ir/eval ours / without | Ir the guard costs | tests failed without it | "

@@ -101,7 +101,8 @@ float ablate_cook_torrance__half_sum(vec3 N, vec3 L, vec3 V, float roughness, fl
 }
 
 // The body of sk_cook_torrance_g with the change of ablation `which` (a literal at every call:
-// the compiler folds the selects): 1 plain exp, 2 G / (N.V) not by cases, 3 Schlick unclamped.
+// the compiler folds the selects): 1 plain exp, 3 Schlick unclamped. (2 was G / (N.V) without
+// its cases, which became the shipped form.)
 float ablate_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0, int which) {
   sk_geometry g = sk_make_geometry(N, L, V);
   float cos_l = g.nl;
@@ -116,8 +117,7 @@ float ablate_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0, in
   float c2 = c * c;
   vec3 t = cross(g.N, g.h);
   float e = -(dot(t, t) / hn2) / r2;
-  float G = which == 2 ? min(1.0, 2.0 * c * min(cos_v, cos_l) / h_dot_v) / cos_v
-                       : sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
+  float G = sk_cook_torrance_g_over_nv(c, cos_l, cos_v, h_dot_v);
   float F = which == 3 ? F0 + (1.0 - F0) * sk_pow5(1.0 - h_dot_v) : SK_FRESNEL_FN(h_dot_v, F0);
   float k = F * G;
   float v = which == 1 ? k / (r2 * c2 * c2) * exp(e) : sk_scaled_exp(e, k / (r2 * c2 * c2));
@@ -127,11 +127,6 @@ float ablate_cook_torrance(vec3 N, vec3 L, vec3 V, float roughness, float F0, in
 // removed: sk_scaled_exp (k exp(e) as one product)
 float ablate_cook_torrance__scaled_exp(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
   return ablate_cook_torrance(N, L, V, roughness, F0, 1);
-}
-
-// removed: G / (N.V) by cases (here min(1, 2 (N.H)(N.V)/(H.V), 2 (N.H)(N.L)/(H.V)) / (N.V))
-float ablate_cook_torrance__g_by_cases(vec3 N, vec3 L, vec3 V, float roughness, float F0) {
-  return ablate_cook_torrance(N, L, V, roughness, F0, 2);
 }
 
 // removed: Schlick's clamps of F0 and H.V to [0, 1]
