@@ -27,8 +27,8 @@
 // masking terms share 2 (N.H)/(H.V), so
 //   G/(N.V) = min(1, 2 (N.H) min(N.V, N.L) / (H.V)) / (N.V)          // 2 div, 2 min, 2 mul
 // Written by cases before (G = g_v with N.V cancelling exactly, G = g_l, G = 1): the same
-// tests pass with the same E either way, and the cases cost 1.0 Ir/eval on llvmpipe and 0.0956
-// against 0.0815 ns/eval on an NVIDIA H100 (the guard ledger, docs/bench/guards).
+// tests pass with the same E either way (the guard ledger, docs/bench/guards), and the cases
+// cost 26.5 against 23.2 Ir/eval on llvmpipe and 0.0956 against 0.081 ns/eval on an NVIDIA H100.
 float sk_cook_torrance_g_over_nv(float cos_h, float cos_l, float cos_v, float h_dot_v) {
   return min(1.0, 2.0 * cos_h * min(cos_v, cos_l) / h_dot_v) / cos_v;
 }
