@@ -132,6 +132,21 @@ TEST(bench_discovery, finds_every_model_and_variant) {
   EXPECT_EQ(std::find(names.begin(), names.end(), "sk_ward_fast"), names.end());
 }
 
+// The names of `impls`, each checked to stand beside its shadekit sibling: the family, the
+// sibling's reference as oracle, a reference and a regular-domain sweep.
+std::vector<std::string> checked_sibling_names(const std::vector<BenchImpl>& impls, const std::string& family,
+                                               std::string (*sibling_of)(const std::string&)) {
+  std::vector<std::string> names;
+  for (const auto& t : impls) {
+    names.push_back(t.fn.name);
+    EXPECT_EQ(t.family, family);
+    EXPECT_EQ(t.oracle, "reference of " + sibling_of(t.fn.name));
+    EXPECT_TRUE(static_cast<bool>(t.ref)) << t.fn.name;
+    EXPECT_GT(t.regular.count, 0) << t.fn.name;
+  }
+  return names;
+}
+
 TEST(bench_guards, every_ablation_stands_beside_its_default_function) {
   ModelBenchOptions o = tiny();
   o.include_dirs.push_back(kSrc / kGuardsDir);
@@ -139,14 +154,7 @@ TEST(bench_guards, every_ablation_stands_beside_its_default_function) {
   std::vector<BenchImpl> ours = discover_shadekit(o, &d);
   std::vector<BenchImpl> ablations = make_guard_impls(ours, o, &d);
   for (const auto& x : d) ADD_FAILURE() << x.message;
-  std::vector<std::string> names;
-  for (const auto& t : ablations) {
-    names.push_back(t.fn.name);
-    EXPECT_EQ(t.family, "guard");
-    EXPECT_EQ(t.oracle, "reference of " + ablation_sibling(t.fn.name));
-    EXPECT_TRUE(static_cast<bool>(t.ref)) << t.fn.name;
-    EXPECT_GT(t.regular.count, 0) << t.fn.name;
-  }
+  std::vector<std::string> names = checked_sibling_names(ablations, "guard", ablation_sibling);
   for (const char* want : {"ablate_phong__accurate_lobe", "ablate_blinn_phong__half_sum", "ablate_ward__scaled_exp",
                            "ablate_ward_anisotropic__scaled_exp", "ablate_cook_torrance__fresnel_clamps"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
@@ -166,14 +174,7 @@ TEST(bench_naive, every_default_model_has_a_twin_with_its_tests_and_reference) {
   std::vector<Diagnostic> d;
   std::vector<BenchImpl> ours = discover_shadekit(o, &d);
   std::vector<BenchImpl> twins = make_naive_impls(ours, o, &d);
-  std::vector<std::string> names;
-  for (const auto& t : twins) {
-    names.push_back(t.fn.name);
-    EXPECT_EQ(t.family, "naive");
-    EXPECT_EQ(t.oracle, "reference of " + twin_sibling(t.fn.name));
-    EXPECT_TRUE(static_cast<bool>(t.ref)) << t.fn.name;
-    EXPECT_GT(t.regular.count, 0) << t.fn.name;
-  }
+  std::vector<std::string> names = checked_sibling_names(twins, "naive", twin_sibling);
   for (const char* want : {"naive_lambert", "naive_toon", "naive_phong", "naive_blinn_phong", "naive_oren_nayar",
                            "naive_ashikhmin_shirley_diffuse", "naive_ashikhmin_shirley_specular", "naive_ward",
                            "naive_ward_anisotropic", "naive_cook_torrance", "naive_schlick"})

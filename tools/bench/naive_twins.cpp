@@ -84,6 +84,13 @@ std::string ratio(double a, double b) { return a >= 0 && b > 0 ? fmt::format("{:
 // frame-to-frame spread): no ratio is read into it.
 constexpr double kNsNoise = 0.01;
 
+// The row of the shadekit function `name` on `target` in `run`, or null.
+const ImplResult* shadekit_row(const ModelBenchRun& run, const std::string& name, const std::string& target) {
+  for (const auto& x : run.rows)
+    if (x.ok && x.impl->family == "shadekit" && x.impl->fn.name == name && x.target.name() == target) return &x;
+  return nullptr;
+}
+
 }  // namespace
 
 std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
@@ -104,9 +111,7 @@ std::string naive_markdown(const ModelBenchRun& run, double cost_goal) {
   for (const auto& t : run.rows) {
     if (t.impl->family != "naive" || !t.ok) continue;
     const std::string sibling = twin_sibling(t.impl->fn.name);
-    const ImplResult* o = nullptr;
-    for (const auto& x : run.rows)
-      if (x.ok && x.impl->family == "shadekit" && x.impl->fn.name == sibling && x.target.name() == t.target.name()) o = &x;
+    const ImplResult* o = shadekit_row(run, sibling, t.target.name());
     if (!o) continue;
     const long long bad_o = o->hard.nan + o->hard.inf + o->hard.neg, bad_t = t.hard.nan + t.hard.inf + t.hard.neg;
     const bool have_ir = o->ir_per_eval >= 0 && t.ir_per_eval > 0;
@@ -134,9 +139,7 @@ std::string guards_markdown(const ModelBenchRun& run) {
   for (const auto& t : run.rows) {
     if (t.impl->family != "guard" || !t.ok) continue;
     const std::string sibling = ablation_sibling(t.impl->fn.name);
-    const ImplResult* o = nullptr;
-    for (const auto& x : run.rows)
-      if (x.ok && x.impl->family == "shadekit" && x.impl->fn.name == sibling && x.target.name() == t.target.name()) o = &x;
+    const ImplResult* o = shadekit_row(run, sibling, t.target.name());
     if (!o) continue;
     if (s.empty())
       s = "\n## What each guard costs\n\n"

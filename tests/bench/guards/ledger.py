@@ -89,6 +89,25 @@ def test_results(shadekit, files, target, include):
         return None, p
 
 
+class Tally:
+    """Pass / fail counts of checks, for the closing "N passed, N failed" line."""
+
+    def __init__(self, out=sys.stderr):
+        self.passed = self.failed = 0
+        self.out = out
+
+    def check(self, ok, what):
+        if ok:
+            self.passed += 1
+        else:
+            self.failed += 1
+            print(f"FAIL {what}", file=self.out)
+
+    def summary(self):
+        print(f"{self.passed} passed, {self.failed} failed")
+        return 1 if self.failed else 0
+
+
 def fmt_e(v):
     if v is None:
         return "-"
@@ -116,9 +135,9 @@ def fmt_ir(v):
     return "-" if v is None else f"{v:.1f}"
 
 
-def bench_rows(path_or_json):
+def bench_rows(report):
     rows = {}
-    for r in path_or_json.get("models", []):
+    for r in report.get("models", []):
         if r.get("ok"):
             rows[(r["function"], r["target"])] = r
     return rows
@@ -141,15 +160,8 @@ def main():
 
     abl = [x for x in ablations() if not a.only or x[1] in a.only]
     siblings = sorted({s for _, s, _ in abl})
-    passed = failed = 0
-
-    def check(ok, what):
-        nonlocal passed, failed
-        if ok:
-            passed += 1
-        else:
-            failed += 1
-            print(f"FAIL {what}", file=sys.stderr)
+    tally = Tally()
+    check = tally.check
 
     # Cost: one bench run with every sibling, twin and ablation.
     bench_cmd = [shadekit, "bench", "models", "--format", "json", "--target", a.target, "--size", str(a.size),
@@ -173,8 +185,9 @@ def main():
             (pathlib.Path(a.out).parent / "llvmpipe.json").parent.mkdir(parents=True, exist_ok=True)
             (pathlib.Path(a.out).parent / "llvmpipe.json").write_text(p.stdout)
     rows = bench_rows(bench)
-    gpu = bench_rows(json.loads(pathlib.Path(a.gpu_json).read_text())) if a.gpu_json else {}
-    gpu_renderer = json.loads(pathlib.Path(a.gpu_json).read_text()).get("renderer", "") if a.gpu_json else ""
+    gpu_report = json.loads(pathlib.Path(a.gpu_json).read_text()) if a.gpu_json else {}
+    gpu = bench_rows(gpu_report)
+    gpu_renderer = gpu_report.get("renderer", "")
 
     # Buys: the sibling's tests on the sibling (baseline) and on each ablation.
     tests = sibling_tests()
@@ -285,8 +298,7 @@ def main():
         pathlib.Path(a.out).write_text(text)
     else:
         sys.stdout.write(text)
-    print(f"{passed} passed, {failed} failed")
-    return 0 if failed == 0 else 1
+    return tally.summary()
 
 
 if __name__ == "__main__":

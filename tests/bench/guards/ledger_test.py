@@ -8,17 +8,8 @@ import tomllib
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import ledger  # noqa: E402
 
-passed = failed = 0
-
-
-def check(ok, what):
-    global passed, failed
-    if ok:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {what}")
-
+tally = ledger.Tally(sys.stdout)
+check = tally.check
 
 abl = ledger.ablations()
 names = [a for a, _, _ in abl]
@@ -48,5 +39,4 @@ check(same["module"] == "shadekit/ward.glsl", "the sibling's own module is kept"
 check(all(t["function"] == "sk_ward" and "oracle" not in t for t in same["test"]), "the sibling's tests as they are")
 check(ledger.rewrite(ward, "sk_phong", "ablate_phong__accurate_lobe") == "", "a file without the sibling gives nothing")
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+sys.exit(tally.summary())
